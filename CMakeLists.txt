@@ -1,0 +1,12 @@
+# catkin workspace top level: builds every package below (gcp_core in src/, gcp_agent/, ...).
+cmake_minimum_required(VERSION 3.16)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Release: everything that trains needs the optimiser" FORCE)
+endif()
+set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG" CACHE STRING "" FORCE)
+option(GCP_NATIVE "Compile for this machine's CPU (AVX2/FMA matrix kernels)" ON)
+if(GCP_NATIVE)
+  add_compile_options(-march=native)
+endif()
+add_compile_options(-Wall -Wextra -Werror -Wno-deprecated-copy -Wno-class-memaccess -Wno-maybe-uninitialized)
+include(/usr/share/catkin/cmake/toplevel.cmake)

@@ -1,0 +1,91 @@
+// gcp_bench: SAC gradient updates per second and whole-loop training steps per second, as a table.
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <sstream>
+#include <unistd.h>
+
+#include "cli.h"
+#include "gcp_core/train/trainer.h"
+
+namespace {
+using namespace gcp;
+using Clock = std::chrono::steady_clock;
+
+double seconds(Clock::time_point a) { return std::chrono::duration<double>(Clock::now() - a).count(); }
+
+/// Updates/s of Sac::update on random batches of the given shape.
+double updatesPerSecond(int input_dim, int action_dim, const std::vector<int>& hidden, int batch, int threads, int updates) {
+  Eigen::setNbThreads(threads);
+  core::Rng rng(1);
+  core::SacConfig cfg;
+  cfg.hidden = hidden;
+  cfg.batch_size = batch;
+  core::Sac sac(input_dim, action_dim, cfg, rng);
+  core::SacBatch b;
+  b.input = core::Matrix::Random(input_dim, batch);
+  b.next_input = core::Matrix::Random(input_dim, batch);
+  b.action = core::Matrix::Random(action_dim, batch);
+  b.reward = (core::Vector::Random(batch).array() > 0).cast<float>();
+  b.terminal = b.reward;
+  for (int i = 0; i < 5; ++i) sac.update(b, rng);  // warm-up
+  const auto t0 = Clock::now();
+  for (int i = 0; i < updates; ++i) sac.update(b, rng);
+  return updates / seconds(t0);
+}
+
+/// Environment steps/s of a whole training run (acting, replay with HER, one update per step, evaluation).
+double trainStepsPerSecond(const std::string& env, const std::string& agent, long steps, int threads) {
+  YAML::Node over;
+  over["steps"] = steps;
+  over["random_steps"] = 256;  // time the learning phase, not the random warm-up
+  over["eval_every"] = steps;
+  over["threads"] = threads;
+  over["progress_seconds"] = 1e9;
+  const auto cfg = core::TrainConfig::resolve(env, agent, over);
+  core::Trainer t(cfg);
+  const auto dir = std::filesystem::temp_directory_path() / ("gcp_bench_" + std::to_string(::getpid()));
+  std::ostringstream sink;
+  const auto t0 = Clock::now();
+  t.run(dir.string(), sink);
+  const double s = seconds(t0);
+  std::filesystem::remove_all(dir);
+  return steps / s;
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  return agent::runTool("gcp_bench", [&] {
+    const agent::Args args(argc, argv,
+                           {{"updates", "timed SAC updates per row (default 300)"},
+                            {"steps", "environment steps of the whole-loop rows (default 3000)"},
+                            {"env", "environment of the whole-loop rows (default dubins_hallway)"}},
+                           "usage: gcp_bench [--updates N] [--steps N] [--env NAME]");
+    if (args.help()) {
+      std::cout << args.usage();
+      return 0;
+    }
+    const int updates = static_cast<int>(args.getLong("updates", 300));
+    const long steps = args.getLong("steps", 3000);
+    const std::string env = args.get("env", "dubins_hallway");
+    if (updates < 1 || steps < 300) throw core::UsageError("--updates must be >= 1 and --steps >= 300");
+    std::printf("| benchmark | shape | threads | rate |\n|---|---|---|---|\n");
+    for (int threads : {1, 2}) {
+      const double u = updatesPerSecond(12, 1, {256, 256}, 256, threads, updates);
+      std::printf("| SAC update (gcp2 input 12, action 1) | [256,256] batch 256 | %d | %.1f updates/s |\n", threads, u);
+      std::fflush(stdout);
+    }
+    for (int threads : {1, 2}) {
+      const double u = updatesPerSecond(12, 1, {512, 512}, 256, threads, std::max(1, updates / 3));
+      std::printf("| SAC update (gcp2 input 12, action 1) | [512,512] batch 256 | %d | %.1f updates/s |\n", threads, u);
+      std::fflush(stdout);
+    }
+    for (int threads : {1, 2}) {
+      const double s = trainStepsPerSecond(env, "gcp2", steps, threads);
+      std::printf("| gcp_train whole loop, %s gcp2, 1 update/step | [256,256] batch 256 | %d | %.1f steps/s |\n", env.c_str(), threads, s);
+      std::fflush(stdout);
+    }
+    return 0;
+  });
+}

@@ -1,0 +1,130 @@
+// gcp_eval: evaluate a run's checkpoint on its evaluation set or on a CSV of cases (columns start, goal).
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "cli.h"
+#include "gcp_core/train/trainer.h"
+#include "gcp_core/util/yaml_util.h"
+
+namespace {
+using namespace gcp;
+
+std::vector<std::string> splitCsv(const std::string& line) {
+  std::vector<std::string> out;
+  std::string cur;
+  bool quoted = false;
+  for (char c : line) {
+    if (c == '"') {
+      quoted = !quoted;
+    } else if (c == ',' && !quoted) {
+      out.push_back(cur);
+      cur.clear();
+    } else if (c != '\r') {
+      cur += c;
+    }
+  }
+  out.push_back(cur);
+  return out;
+}
+
+std::vector<core::EvalCase> readCases(const std::string& path, const core::Env& env) {
+  std::ifstream in(path);
+  if (!in) throw core::UsageError("cannot read case file " + path);
+  std::string line;
+  if (!std::getline(in, line)) throw core::UsageError(path + " is empty; expected a header with columns start and goal");
+  const auto header = splitCsv(line);
+  int is = -1, ig = -1;
+  for (std::size_t i = 0; i < header.size(); ++i) {
+    std::string h = header[i];
+    h.erase(0, h.find_first_not_of(' '));
+    h.erase(h.find_last_not_of(' ') + 1);
+    if (h == "start") is = static_cast<int>(i);
+    if (h == "goal") ig = static_cast<int>(i);
+  }
+  if (is < 0 || ig < 0) throw core::UsageError(path + ": header must name the columns start and goal, got '" + line + "'");
+  std::vector<core::EvalCase> cases;
+  for (int row = 2; std::getline(in, line); ++row) {
+    if (line.find_first_not_of(" \r") == std::string::npos) continue;
+    const auto f = splitCsv(line);
+    const std::string where = path + " line " + std::to_string(row);
+    if (static_cast<int>(f.size()) <= std::max(is, ig)) throw core::UsageError(where + ": expected " + std::to_string(header.size()) + " columns");
+    core::EvalCase c{core::parseVector(f[is], where + " start"), core::parseVector(f[ig], where + " goal")};
+    if (c.start.size() != env.startDim())
+      throw core::UsageError(where + ": start has " + std::to_string(c.start.size()) + " values, " + env.name() + " expects " +
+                             std::to_string(env.startDim()) + " (" + env.startConvention() + ")");
+    if (c.goal.size() != env.goalDim())
+      throw core::UsageError(where + ": goal has " + std::to_string(c.goal.size()) + " values, " + env.name() + " expects " +
+                             std::to_string(env.goalDim()));
+    cases.push_back(c);
+  }
+  if (cases.empty()) throw core::UsageError(path + " has no cases");
+  return cases;
+}
+
+std::string vec(const Eigen::Ref<const core::Vector>& v) {
+  std::ostringstream s;
+  for (Eigen::Index i = 0; i < v.size(); ++i) s << (i ? " " : "") << v[i];
+  return s.str();
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  return agent::runTool("gcp_eval", [&] {
+    namespace fs = std::filesystem;
+    const agent::Args args(argc, argv,
+                           {{"run", "run folder written by gcp_train (required)"},
+                            {"cases", "CSV with columns start and goal (default: the environment's evaluation set)"},
+                            {"checkpoint", "checkpoint file (default RUN/checkpoint.bin)"},
+                            {"out", "folder for per-case results and trajectories (default RUN/eval_<cases>)"},
+                            {"episodes", "episodes per case (default 1 if deterministic, else the run's eval_episodes)"}},
+                           "usage: gcp_eval --run DIR [--cases FILE.csv] [--out DIR]");
+    if (args.help()) {
+      std::cout << args.usage();
+      return 0;
+    }
+    if (!args.has("run")) throw core::UsageError("--run DIR is required (a folder written by gcp_train)");
+    const fs::path run = args.get("run");
+    if (!fs::exists(run / "config.yaml")) throw core::UsageError(run.string() + " has no config.yaml; is it a gcp_train run folder?");
+    core::TrainConfig cfg = core::TrainConfig::fromYaml(core::loadYamlFile((run / "config.yaml").string()));
+    core::Trainer t(cfg);
+    const std::string ckpt = args.get("checkpoint", (run / "checkpoint.bin").string());
+    const long step = core::loadCheckpoint(ckpt, t.sac());
+    core::Env& env = t.evalEnv();
+    const auto cases = args.has("cases") ? readCases(args.get("cases"), env) : env.evalCases();
+    const int per_case = static_cast<int>(args.getLong("episodes", env.deterministic() ? 1 : cfg.eval_episodes));
+    if (per_case < 1) throw core::UsageError("--episodes must be >= 1");
+    const fs::path out = args.get("out", (run / ("eval_" + (args.has("cases") ? fs::path(args.get("cases")).stem().string() : "set"))).string());
+    fs::create_directories(out);
+
+    std::vector<core::EpisodeOutcome> outcomes;
+    core::Rng rng(cfg.seed * 5 + 4);
+    const core::EvalSummary s = core::evaluate(env, t.planner(), t.spec(), t.sac(), t.inputs(), cases, per_case, rng, &outcomes, true);
+    std::ofstream res(out / "results.csv"), traj(out / "trajectories.csv");
+    res << "case,episode,start,goal,success,steps,time_to_goal,return,goal_switches\n";
+    traj << "case,episode,step,obs,bg,fg,action\n";
+    const int od = env.obsDim(), gd = env.goalDim(), ad = env.actionDim();
+    for (std::size_t i = 0; i < outcomes.size(); ++i) {
+      const auto& o = outcomes[i];
+      const std::size_t ci = i / per_case;
+      const int ep = static_cast<int>(i % per_case);
+      res << ci << "," << ep << "," << vec(cases[ci].start) << "," << vec(cases[ci].goal) << "," << (o.success ? 1 : 0) << "," << o.steps
+          << "," << o.time_to_goal << "," << o.ret << "," << o.switches << "\n";
+      for (Eigen::Index k = 0; k < o.trajectory.cols(); ++k) {
+        const auto c = o.trajectory.col(k);
+        traj << ci << "," << ep << "," << k << "," << vec(c.head(od)) << "," << vec(c.segment(od, gd)) << "," << vec(c.segment(od + gd, gd))
+             << "," << vec(c.segment(od + 2 * gd, ad)) << "\n";
+      }
+      std::cout << "case " << ci << " episode " << ep << ": goal (" << vec(cases[ci].goal) << ") " << (o.success ? "reached" : "missed")
+                << " in " << o.steps << " steps, return " << o.ret << "\n";
+    }
+    std::cout << "checkpoint: " << ckpt << " (step " << step << ")\n";
+    std::cout << "results: " << (out / "results.csv").string() << "\n";
+    if (!std::isnan(s.mean_time_to_goal)) std::cout << "mean_time_to_goal: " << s.mean_time_to_goal << "\n";
+    std::cout << "mean_return: " << s.mean_return << "\n";
+    std::cout << "success_rate: " << s.success_rate << std::endl;
+    return 0;
+  });
+}

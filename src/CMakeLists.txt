@@ -1,0 +1,53 @@
+cmake_minimum_required(VERSION 3.16)
+project(gcp_core CXX)
+
+find_package(catkin REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(OpenMP REQUIRED)
+find_package(yaml-cpp REQUIRED)
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES gcp_core
+  DEPENDS EIGEN3 YAML_CPP
+)
+
+add_library(gcp_core
+  src/agent_spec.cpp
+  src/directed_grid.cpp
+  src/dubins_hallway.cpp
+  src/episode_buffer.cpp
+  src/evaluator.cpp
+  src/graph_planner.cpp
+  src/grid_map.cpp
+  src/mlp.cpp
+  src/registry.cpp
+  src/sac.cpp
+  src/train_config.cpp
+  src/trainer.cpp
+  src/xgc.cpp
+  src/yaml_util.cpp
+)
+target_include_directories(gcp_core PUBLIC include)
+target_compile_features(gcp_core PUBLIC cxx_std_17)
+target_compile_definitions(gcp_core PRIVATE GCP_CORE_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/config")
+target_link_libraries(gcp_core PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX yaml-cpp)
+
+if(CATKIN_ENABLE_TESTING)
+  catkin_add_gtest(gcp_core_tests
+    test/test_mlp.cpp
+    test/test_sac.cpp
+    test/test_dubins.cpp
+    test/test_planner.cpp
+    test/test_xgc.cpp
+    test/test_replay.cpp
+    test/test_tabular.cpp
+    test/test_config.cpp
+    test/test_training.cpp
+  )
+  target_link_libraries(gcp_core_tests gcp_core)
+endif()
+
+install(TARGETS gcp_core ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION} LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+install(DIRECTORY include/ DESTINATION ${CATKIN_GLOBAL_INCLUDE_DESTINATION})
+install(DIRECTORY config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})

@@ -1,0 +1,33 @@
+#pragma once
+#include <string>
+
+namespace gcp::core {
+
+/// Which agent: how it is conditioned while acting and which MDP its loss optimises.
+struct AgentSpec {
+  enum class Kind {
+    SacHer,     ///< conditioned on the environment's final goal; standard GC-MDP
+    SacHerSeq,  ///< myopic: conditioned on bg = plan[0]; standard GC-MDP with the goal fixed per transition
+    Gcp,        ///< GCP-N / GCP-final: conditioned on (bg, fg); xGC-MDP with two-goal HER
+  };
+  Kind kind = Kind::Gcp;
+  int n = 2;  ///< GCP-N's N; 0 for GCP-final
+  std::string name = "gcp2";
+
+  /// Two goals in the input (bg and fg) rather than one.
+  bool twoGoals() const { return kind == Kind::Gcp; }
+  /// Parse "sac_her", "sac_her_seq", "gcp_final", "gcp2", "gcp3", ...; throws UsageError listing the valid names.
+  static AgentSpec parse(const std::string& name);
+};
+
+/// Which goals two-goal HER relabels (the paper's ablations "w/o bg" and "w/o fg").
+struct HerConfig {
+  float relabel_prob = 0.8f;  ///< probability that a sampled transition is relabelled
+  bool relabel_bg = true;     ///< replace bg_t by phi(s_k1)
+  bool relabel_fg = true;     ///< replace fg by phi(s_k2)
+  /// "both", "bg_only", "fg_only" or "none".
+  static HerConfig parse(const std::string& mode, float prob);
+  std::string mode() const;
+};
+
+}  // namespace gcp::core

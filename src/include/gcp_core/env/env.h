@@ -1,0 +1,71 @@
+#pragma once
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "gcp_core/util/rng.h"
+#include "gcp_core/util/types.h"
+
+namespace gcp::core {
+
+/// What one environment step produced.
+struct StepResult {
+  Vector obs;            ///< observation of s_{t+1}
+  Matrix achieved_path;  ///< goal_dim x substeps: phi after each sub-step; the last column is phi(s_{t+1})
+  bool terminal = false;   ///< the environment's own episode end (its goal reached, or a failure)
+  bool truncated = false;  ///< time limit; never stops bootstrapping
+  float reward = 0.f;      ///< reward w.r.t. the environment's goal
+};
+
+/// One evaluation case: a start (in the environment's documented start convention) and a final goal.
+struct EvalCase {
+  Vector start;
+  Vector goal;
+};
+
+/// A goal-conditioned environment with the rules the xGC-MDP needs; deterministic given the seed.
+class Env {
+ public:
+  virtual ~Env() = default;
+  virtual std::string name() const = 0;
+  virtual int obsDim() const = 0;
+  virtual int goalDim() const = 0;
+  virtual int actionDim() const = 0;
+  virtual int maxEpisodeSteps() const = 0;
+  /// Size and meaning of a start vector, e.g. "x y theta".
+  virtual int startDim() const = 0;
+  virtual std::string startConvention() const = 0;
+
+  /// Training episode: start and goal drawn from the environment's training distribution.
+  virtual void reset(Rng& rng) = 0;
+  /// Episode from a given start and goal; throws UsageError when either is invalid.
+  virtual void resetTo(const Vector& start, const Vector& goal) = 0;
+  virtual StepResult step(const Vector& action) = 0;
+
+  virtual Vector observation() const = 0;
+  /// phi(s) of the current state.
+  virtual Vector achievedGoal() const = 0;
+  virtual const Vector& envGoal() const = 0;
+
+  /// s in S_g for some sub-step of a step (the columns of achieved_path).
+  virtual bool reached(const Eigen::Ref<const Matrix>& achieved_path, const Eigen::Ref<const Vector>& goal) const;
+  virtual float goalRadius() const = 0;
+  /// Failure states terminal under any goal (a fallen humanoid); none by default.
+  virtual bool failed(const Eigen::Ref<const Vector>& /*obs*/) const { return false; }
+  virtual float failureReward() const { return 0.f; }
+  /// True where reaching the conditioning final goal ends the episode.
+  virtual bool goalsTerminal() const = 0;
+
+  /// The fixed evaluation set.
+  virtual std::vector<EvalCase> evalCases() const = 0;
+  /// True when a fixed start and goal always give the same episode (one evaluation episode per case then suffices).
+  virtual bool deterministic() const { return true; }
+
+  /// Affine normalisation of observations and goals for the networks: (v - offset) / scale.
+  virtual Vector obsOffset() const = 0;
+  virtual Vector obsScale() const = 0;
+  virtual Vector goalOffset() const = 0;
+  virtual Vector goalScale() const = 0;
+};
+
+}  // namespace gcp::core

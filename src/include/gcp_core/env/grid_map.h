@@ -1,0 +1,37 @@
+#pragma once
+#include <string>
+
+#include "gcp_core/util/types.h"
+
+namespace gcp::core {
+
+/// Occupancy map from an ASCII grid ('#' wall, anything else free); row 0 is the top, (0, 0) the bottom-left corner.
+class GridMap {
+ public:
+  GridMap() = default;
+  /// Parse rows of equal width; throws UsageError naming the bad row.
+  GridMap(const std::string& ascii, double cell_size);
+
+  bool inside(double x, double y) const { return x >= 0 && y >= 0 && x < width() && y < height(); }
+  /// True where (x, y) is inside the map and not in a wall cell.
+  bool free(double x, double y) const;
+  /// True where (x, y) is free and every point within `margin` (checked on 8 directions) is free too.
+  bool freeWithMargin(double x, double y, double margin) const;
+  /// True where the straight segment a-b crosses no wall cell (exact grid traversal).
+  bool segmentFree(double ax, double ay, double bx, double by) const;
+
+  double width() const { return cols_ * cell_; }
+  double height() const { return rows_ * cell_; }
+  double cellSize() const { return cell_; }
+  int rows() const { return rows_; }
+  int cols() const { return cols_; }
+  /// Wall test by cell index (column from the left, row from the bottom); outside counts as wall.
+  bool wallCell(int cx, int cy) const;
+
+ private:
+  int rows_ = 0, cols_ = 0;
+  double cell_ = 1.0;
+  std::string cells_;  ///< row-major from the bottom row
+};
+
+}  // namespace gcp::core

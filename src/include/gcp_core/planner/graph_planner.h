@@ -1,0 +1,40 @@
+#pragma once
+#include <yaml-cpp/yaml.h>
+
+#include <vector>
+
+#include "gcp_core/env/grid_map.h"
+#include "gcp_core/planner/planner.h"
+
+namespace gcp::core {
+
+/// Shortest path on an expert waypoint graph over a 2-D map. Start and goal join the graph through
+/// wall-free segments to visible nodes; the path is resampled so consecutive goals are at most
+/// `goal_spacing` apart, and leading goals already within `goal_radius` of the start are dropped.
+class GraphPlanner : public Planner {
+ public:
+  /// nodes: 2 x N; edges: index pairs (undirected); every edge must be wall-free.
+  GraphPlanner(const GridMap& map, Matrix nodes, const std::vector<std::pair<int, int>>& edges, double goal_spacing,
+               double goal_radius);
+  /// From the YAML keys nodes, edges, goal_spacing.
+  static GraphPlanner fromYaml(const YAML::Node& node, const GridMap& map, double goal_radius);
+
+  int goalDim() const override { return 2; }
+  PlanResult plan(const Eigen::Ref<const Vector>& from, const Eigen::Ref<const Vector>& final_goal) const override;
+  const Matrix& nodes() const { return nodes_; }
+  const std::vector<std::pair<int, int>>& edges() const { return edges_; }
+
+ private:
+  GridMap map_;
+  Matrix nodes_;
+  std::vector<std::pair<int, int>> edges_;
+  std::vector<double> dist_;  ///< all-pairs graph distance, N x N
+  std::vector<int> next_;     ///< next hop on the shortest path, N x N
+  double spacing_, radius_;
+};
+
+/// Resample a polyline (2 x M, first column = start) into goals: each segment split into
+/// ceil(length / spacing) equal parts; leading goals within radius of the start dropped, the last kept.
+Matrix resamplePath(const Matrix& polyline, double spacing, double radius);
+
+}  // namespace gcp::core

@@ -1,0 +1,27 @@
+#pragma once
+#include <string>
+
+#include "gcp_core/util/types.h"
+
+namespace gcp::core {
+
+/// A plan, or the reason there is none.
+struct PlanResult {
+  bool ok = false;
+  std::string message;  ///< why planning failed (empty on success)
+  Matrix goals;         ///< goal_dim x K intermediate goals; the last column is the final goal
+};
+
+/// Maps (achieved goal of the state, final goal) to a sequence of intermediate goals ending at the final goal.
+class Planner {
+ public:
+  virtual ~Planner() = default;
+  virtual int goalDim() const = 0;
+  /// Plan from the achieved goal phi(s) to a final goal; a refusal says which input is wrong.
+  virtual PlanResult plan(const Eigen::Ref<const Vector>& from, const Eigen::Ref<const Vector>& final_goal) const = 0;
+  /// First goal of each plan for many queries at once (one call per batch; columns are queries).
+  /// Throws std::runtime_error if any query has no plan.
+  virtual Matrix firstGoals(const Matrix& from, const Matrix& final_goals) const;
+};
+
+}  // namespace gcp::core

@@ -1,0 +1,76 @@
+#pragma once
+#include <deque>
+#include <vector>
+
+#include "gcp_core/agent/agent_spec.h"
+#include "gcp_core/agent/xgc.h"
+#include "gcp_core/env/env.h"
+#include "gcp_core/planner/planner.h"
+#include "gcp_core/sac/sac.h"
+
+namespace gcp::core {
+
+/// One whole episode: states s_0..s_T, and for each step t < T the action, the sub-step path of phi,
+/// the stored goals (bg_t, fg_t as conditioned while acting) and the environment's own end flags.
+struct Episode {
+  Matrix obs;      ///< obs_dim x (T + 1)
+  Matrix ag;       ///< goal_dim x (T + 1): phi(s_k)
+  Matrix actions;  ///< action_dim x T
+  Matrix paths;    ///< goal_dim x (T * substeps)
+  Matrix bg, fg;   ///< goal_dim x T
+  Vector env_goal;
+  int substeps = 1;
+  bool env_terminal = false;  ///< ended by the environment (not a time-out)
+  int length() const { return static_cast<int>(actions.cols()); }
+  auto path(int t) const { return paths.middleCols(static_cast<Eigen::Index>(t) * substeps, substeps); }
+};
+
+/// Builds an episode step by step.
+class EpisodeWriter {
+ public:
+  void begin(const Vector& obs, const Vector& ag, const Vector& env_goal);
+  void add(const Vector& action, const Vector& bg, const Vector& fg, const StepResult& step, const Vector& next_ag);
+  Episode finish();
+  int length() const { return static_cast<int>(actions_.size()); }
+
+ private:
+  std::vector<Vector> obs_, ag_, actions_, bg_, fg_;
+  std::vector<Matrix> paths_;
+  Vector env_goal_;
+  bool terminal_ = false;
+};
+
+/// What a sampled batch holds besides the network inputs, for tests and logs.
+struct SampledGoals {
+  Matrix bg, fg, next_bg;  ///< goal_dim x B, as used in the target
+  std::vector<int> episode, step;
+  std::vector<bool> relabelled;
+  int planner_queries = 0;
+};
+
+/// Replay of whole episodes with relabelling at sample time: two-goal HER on the xGC-MDP for GCP agents,
+/// single-goal HER on the standard GC-MDP otherwise. Rewards and terminals are always recomputed.
+class EpisodeBuffer {
+ public:
+  EpisodeBuffer(long capacity, const Env& env, const Planner& planner, const AgentSpec& spec, const HerConfig& her);
+
+  void add(Episode ep);
+  long transitions() const { return transitions_; }
+  std::size_t episodes() const { return episodes_.size(); }
+  const Episode& episode(std::size_t i) const { return episodes_[i]; }
+
+  /// Sample B transitions uniformly; relabel, recompute r / term / bg' (one batched planner call).
+  SacBatch sample(int batch_size, const InputBuilder& inputs, Rng& rng, SampledGoals* goals = nullptr) const;
+
+ private:
+  long capacity_;
+  const Env& env_;
+  const Planner& planner_;
+  AgentSpec spec_;
+  HerConfig her_;
+  std::deque<Episode> episodes_;
+  std::vector<long> cumulative_;  ///< cumulative_[i] = transitions in episodes [0, i]
+  long transitions_ = 0;
+};
+
+}  // namespace gcp::core

@@ -1,0 +1,69 @@
+#pragma once
+#include <iosfwd>
+
+#include "gcp_core/nn/mlp.h"
+#include "gcp_core/sac/sac_config.h"
+
+namespace gcp::core {
+
+/// A batch of transitions as network inputs (one column per transition).
+struct SacBatch {
+  Matrix input;       ///< policy input at t (observation + conditioning goals)
+  Matrix action;      ///< actions in [-1, 1]
+  Vector reward;      ///< rewards r_t
+  Vector terminal;    ///< 1 where the learning target does not bootstrap
+  Matrix next_input;  ///< policy input at t + 1 (with the next conditioning goals)
+};
+
+/// Figures of one gradient update, for logs.
+struct SacStats {
+  float critic_loss = 0, actor_loss = 0, alpha = 0, entropy = 0, q_mean = 0;
+};
+
+/// Soft Actor-Critic: twin critics with Polyak targets, tanh-squashed Gaussian actor, learned temperature.
+class Sac {
+ public:
+  Sac(int input_dim, int action_dim, const SacConfig& config, Rng& rng);
+
+  /// Actions (action_dim x B) for policy inputs (input_dim x B): sampled, or tanh(mean) when deterministic.
+  Matrix act(const Matrix& input, bool deterministic, Rng& rng);
+  /// Minimum of the twin critics Q(s, a) for a batch.
+  Vector q(const Matrix& input, const Matrix& action);
+  /// One gradient step on critics, actor and temperature, then the target update.
+  SacStats update(const SacBatch& batch, Rng& rng);
+
+  float alpha() const { return std::exp(log_alpha_); }
+  int inputDim() const { return input_dim_; }
+  int actionDim() const { return action_dim_; }
+  const SacConfig& config() const { return config_; }
+  Mlp& actor() { return actor_; }
+  Mlp& critic(int i) { return critics_[i]; }
+
+  void save(std::ostream& os) const;
+  void load(std::istream& is);
+
+  /// Squashed-Gaussian sample with everything the actor gradient needs; public for gradient tests.
+  struct Sample {
+    Matrix action, mean, log_std, raw_log_std, std, eps;
+    Vector log_prob;
+  };
+  /// Sample actions for a batch given fixed noise eps (action_dim x B), using the actor's current cache.
+  Sample sampleWithNoise(const Matrix& input, const Matrix& eps);
+  /// Gradient of the actor loss mean(alpha * logp - min Q) w.r.t. the actor's output, for a sample.
+  Matrix actorOutputGrad(const Matrix& input, const Sample& s, float* loss);
+
+ private:
+  Matrix criticInput(const Matrix& input, const Matrix& action) const;
+  Matrix noise(Eigen::Index cols, Rng& rng) const;
+
+  int input_dim_, action_dim_;
+  SacConfig config_;
+  Mlp actor_;
+  Mlp critics_[2], targets_[2];
+  Adam actor_opt_, critic_opt_[2];
+  float log_alpha_;
+  ScalarAdam alpha_opt_;
+  float target_entropy_;
+};
+
+}  // namespace gcp::core

@@ -1,0 +1,36 @@
+#pragma once
+#include <vector>
+
+#include "gcp_core/agent/agent_spec.h"
+#include "gcp_core/agent/xgc.h"
+#include "gcp_core/env/env.h"
+#include "gcp_core/planner/planner.h"
+#include "gcp_core/sac/sac.h"
+
+namespace gcp::core {
+
+/// Outcome of one evaluation episode.
+struct EpisodeOutcome {
+  bool success = false;
+  int steps = 0;
+  int time_to_goal = -1;  ///< first step at which the final goal was reached, -1 if never
+  float ret = 0.f;        ///< sum of the environment's rewards
+  int switches = 0;
+  Matrix trajectory;      ///< rows: obs, bg, fg (conditioning), action; one column per step (filled on request)
+};
+
+/// Aggregate over an evaluation set.
+struct EvalSummary {
+  double success_rate = 0, mean_time_to_goal = 0, mean_return = 0;
+  int episodes = 0;
+};
+
+/// Run one episode from a case with the deterministic policy (tanh of the mean).
+EpisodeOutcome runEpisode(Env& env, const Planner& planner, const AgentSpec& spec, Sac& sac, const InputBuilder& inputs,
+                          const EvalCase& c, Rng& rng, bool record);
+/// Success rate, mean time to goal (successful episodes; NaN if none) and mean return over cases.
+EvalSummary evaluate(Env& env, const Planner& planner, const AgentSpec& spec, Sac& sac, const InputBuilder& inputs,
+                     const std::vector<EvalCase>& cases, int episodes_per_case, Rng& rng,
+                     std::vector<EpisodeOutcome>* outcomes = nullptr, bool record = false);
+
+}  // namespace gcp::core

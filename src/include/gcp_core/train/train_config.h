@@ -1,0 +1,37 @@
+#pragma once
+#include <yaml-cpp/yaml.h>
+
+#include <cstdint>
+#include <string>
+
+#include "gcp_core/agent/agent_spec.h"
+#include "gcp_core/sac/sac_config.h"
+
+namespace gcp::core {
+
+/// Everything one training run depends on; written out fully resolved as config.yaml.
+struct TrainConfig {
+  std::string env = "dubins_hallway";  ///< environment name (a YAML under config/envs)
+  std::string agent = "gcp2";          ///< sac_her, sac_her_seq, gcp_final, gcp<N>
+  std::uint64_t seed = 0;
+  long steps = 100000;           ///< environment steps
+  long random_steps = 5000;      ///< uniform random actions first; gradient updates start after them
+  long eval_every = 5000;        ///< evaluation period in environment steps
+  int eval_episodes = 10;        ///< episodes per evaluation case (1 where policy and environment are deterministic)
+  long buffer_capacity = 1000000;
+  int updates_per_step = 1;
+  int threads = 1;               ///< Eigen threads for the network maths
+  double progress_seconds = 10;  ///< period of the progress line
+  HerConfig her;
+  SacConfig sac;
+  YAML::Node env_config;  ///< the environment's YAML, embedded so a run folder is self-contained
+
+  /// Defaults from the environment YAML (sections sac and train; sac_her_gamma for sac_her), then `overrides`
+  /// (a map with the same keys as config.yaml). Throws UsageError on unknown keys or bad values.
+  static TrainConfig resolve(const std::string& env, const std::string& agent, const YAML::Node& overrides);
+  /// Read a config.yaml written by toYaml().
+  static TrainConfig fromYaml(const YAML::Node& node);
+  YAML::Node toYaml() const;
+};
+
+}  // namespace gcp::core

@@ -1,0 +1,56 @@
+#pragma once
+#include <iosfwd>
+#include <memory>
+#include <string>
+
+#include "gcp_core/agent/goal_tracker.h"
+#include "gcp_core/agent/xgc.h"
+#include "gcp_core/env/env.h"
+#include "gcp_core/planner/planner.h"
+#include "gcp_core/replay/episode_buffer.h"
+#include "gcp_core/sac/sac.h"
+#include "gcp_core/train/evaluator.h"
+#include "gcp_core/train/train_config.h"
+
+namespace gcp::core {
+
+/// Save / load the learner's state with a header naming the step; atomic (written beside, then renamed).
+void saveCheckpoint(const std::string& path, const Sac& sac, long step);
+long loadCheckpoint(const std::string& path, Sac& sac);
+
+/// The random streams of a run, derived from its seed so that each consumer is independent of the others.
+struct RunRngs {
+  explicit RunRngs(std::uint64_t seed);
+  Rng init, env, act, learn, eval;
+};
+
+/// One training run of Algorithm 1: act with the goal tracker, store whole episodes, one SAC update per
+/// step after the random phase, periodic evaluation, CSV logs and checkpoints in a run folder.
+class Trainer {
+ public:
+  explicit Trainer(TrainConfig config);
+  /// Train config.steps environment steps, writing out/config.yaml, train.csv, eval.csv, checkpoint.bin.
+  void run(const std::string& out, std::ostream& log);
+
+  const TrainConfig& config() const { return config_; }
+  Sac& sac() { return *sac_; }
+  Env& evalEnv() { return *eval_env_; }
+  const Planner& planner() const { return *planner_; }
+  const AgentSpec& spec() const { return spec_; }
+  const InputBuilder& inputs() const { return *inputs_; }
+  const EpisodeBuffer& buffer() const { return *buffer_; }
+  /// Evaluate the current policy on the environment's evaluation set.
+  EvalSummary evaluateNow();
+
+ private:
+  TrainConfig config_;
+  AgentSpec spec_;
+  RunRngs rngs_;
+  std::unique_ptr<Env> env_, eval_env_;
+  std::unique_ptr<Planner> planner_;
+  std::unique_ptr<InputBuilder> inputs_;
+  std::unique_ptr<Sac> sac_;
+  std::unique_ptr<EpisodeBuffer> buffer_;
+};
+
+}  // namespace gcp::core

@@ -1,0 +1,12 @@
+<?xml version="1.0"?>
+<package format="2">
+  <name>gcp_core</name>
+  <version>0.1.0</version>
+  <description>ROS-free core of gcp: environments, planners, the xGC-MDP goal tracker, two-goal HER replay, MLPs, SAC, training and evaluation.</description>
+  <maintainer email="gcp@example.com">gcp developers</maintainer>
+  <license>BSD-3-Clause</license>
+  <buildtool_depend>catkin</buildtool_depend>
+  <depend>eigen</depend>
+  <depend>yaml-cpp</depend>
+  <test_depend>gtest</test_depend>
+</package>

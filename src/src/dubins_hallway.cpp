@@ -1,0 +1,137 @@
+#include "gcp_core/env/dubins_hallway.h"
+
+#include <cmath>
+
+#include "gcp_core/util/yaml_util.h"
+
+namespace gcp::core {
+namespace {
+std::string fmt2(double x, double y) { return "(" + std::to_string(x) + ", " + std::to_string(y) + ")"; }
+}  // namespace
+
+bool Env::reached(const Eigen::Ref<const Matrix>& path, const Eigen::Ref<const Vector>& goal) const {
+  const float r2 = goalRadius() * goalRadius();
+  for (Eigen::Index k = 0; k < path.cols(); ++k)
+    if ((path.col(k) - goal).squaredNorm() < r2) return true;
+  return false;
+}
+
+DubinsHallway::DubinsHallway(const YAML::Node& c) {
+  const auto m = need(c, "map", "env");
+  map_ = GridMap(as<std::string>(need(m, "grid", "env.map"), "env.map.grid"),
+                 m["cell_size"] ? as<double>(m["cell_size"], "env.map.cell_size") : 1.0);
+  const auto d = need(c, "dynamics", "env");
+  speed_ = as<double>(need(d, "speed", "env.dynamics"), "env.dynamics.speed");
+  turn_ = as<double>(need(d, "max_turn_rate", "env.dynamics"), "env.dynamics.max_turn_rate");
+  substeps_ = as<int>(need(d, "substeps", "env.dynamics"), "env.dynamics.substeps");
+  if (substeps_ < 1) throw UsageError("env.dynamics.substeps must be >= 1");
+  radius_ = as<float>(need(c, "goal_radius", "env"), "env.goal_radius");
+  max_steps_ = as<int>(need(c, "max_episode_steps", "env"), "env.max_episode_steps");
+  margin_ = c["start_margin"] ? as<double>(c["start_margin"], "env.start_margin") : 0.1;
+  if (c["start_heading"]) {
+    const auto mode = as<std::string>(c["start_heading"], "env.start_heading");
+    if (mode != "uniform" && mode != "corridor") throw UsageError("env.start_heading must be uniform or corridor, got '" + mode + "'");
+    align_starts_ = mode == "corridor";
+  }
+  jitter_ = c["start_heading_jitter"] ? as<double>(c["start_heading_jitter"], "env.start_heading_jitter") : 0.25;
+  const auto e = need(c, "eval", "env");
+  const Vector start = asVector(need(e, "start", "env.eval"), "env.eval.start", 3);
+  for (const auto& g : need(e, "goals", "env.eval")) eval_.push_back({start, asVector(g, "env.eval.goals[i]", 2)});
+  for (const auto& ec : eval_) {
+    if (!map_.free(ec.start[0], ec.start[1])) throw UsageError("env.eval.start " + fmt2(ec.start[0], ec.start[1]) + " is in a wall");
+    if (!map_.free(ec.goal[0], ec.goal[1])) throw UsageError("env.eval goal " + fmt2(ec.goal[0], ec.goal[1]) + " is in a wall");
+  }
+  goal_ = Vector::Zero(2);
+}
+
+Vector DubinsHallway::sampleFree(Rng& rng) const {
+  for (int tries = 0; tries < 100000; ++tries) {
+    const double x = rng.uniform(0, map_.width()), y = rng.uniform(0, map_.height());
+    if (map_.freeWithMargin(x, y, margin_)) return (Vector(2) << static_cast<float>(x), static_cast<float>(y)).finished();
+  }
+  throw UsageError("map has no free cell for training starts (start_margin too large?)");
+}
+
+double DubinsHallway::sampleHeading(Rng& rng) const {
+  if (!align_starts_) return rng.uniform(-M_PI, M_PI);
+  // along a corridor axis with free space ahead: a car started across a corridor narrower than its
+  // turn diameter can only crash, and would spend its episode stuck
+  double options[4];
+  int n = 0;
+  for (int k = 0; k < 4; ++k) {
+    const double th = k * M_PI / 2;
+    bool clear = true;
+    for (double s = 0.05; s <= 1.0 + 1e-9 && clear; s += 0.05) clear = map_.free(x_ + s * std::cos(th), y_ + s * std::sin(th));
+    if (clear) options[n++] = th;
+  }
+  if (n == 0) return rng.uniform(-M_PI, M_PI);
+  return std::remainder(options[rng.uniformInt(0, n - 1)] + rng.uniform(-jitter_, jitter_), 2 * M_PI);
+}
+
+void DubinsHallway::reset(Rng& rng) {
+  const Vector p = sampleFree(rng);
+  x_ = p[0];
+  y_ = p[1];
+  th_ = sampleHeading(rng);
+  goal_ = sampleFree(rng);
+  stuck_ = false;
+  t_ = 0;
+}
+
+void DubinsHallway::resetTo(const Vector& start, const Vector& goal) {
+  if (start.size() != 3) throw UsageError("dubins_hallway start needs 3 values (x y theta), got " + std::to_string(start.size()));
+  if (goal.size() != 2) throw UsageError("dubins_hallway goal needs 2 values (x y), got " + std::to_string(goal.size()));
+  if (!map_.free(start[0], start[1])) throw UsageError("start " + fmt2(start[0], start[1]) + " is in a wall or outside the map");
+  if (!map_.free(goal[0], goal[1])) throw UsageError("goal " + fmt2(goal[0], goal[1]) + " is in a wall or outside the map");
+  x_ = start[0];
+  y_ = start[1];
+  th_ = start[2];
+  goal_ = goal;
+  stuck_ = false;
+  t_ = 0;
+}
+
+StepResult DubinsHallway::step(const Vector& action) {
+  StepResult r;
+  r.achieved_path.resize(2, substeps_);
+  const double a = std::clamp(static_cast<double>(action[0]), -1.0, 1.0);
+  const double dth = turn_ * a / substeps_, ds = speed_ / substeps_;
+  for (int k = 0; k < substeps_; ++k) {
+    if (!stuck_) {
+      const double th = th_ + dth;
+      const double nx = x_ + ds * std::cos(th), ny = y_ + ds * std::sin(th);
+      if (map_.free(nx, ny)) {
+        x_ = nx;
+        y_ = ny;
+        th_ = th;
+      } else {
+        stuck_ = true;
+      }
+    }
+    r.achieved_path(0, k) = static_cast<float>(x_);
+    r.achieved_path(1, k) = static_cast<float>(y_);
+  }
+  th_ = std::remainder(th_, 2.0 * M_PI);
+  ++t_;
+  r.obs = observation();
+  const bool hit = reached(r.achieved_path, goal_);
+  r.reward = hit ? 1.f : 0.f;
+  r.terminal = hit;
+  r.truncated = !hit && t_ >= max_steps_;
+  return r;
+}
+
+Vector DubinsHallway::observation() const {
+  return (Vector(4) << static_cast<float>(x_), static_cast<float>(y_), static_cast<float>(std::cos(th_)),
+          static_cast<float>(std::sin(th_)))
+      .finished();
+}
+
+Vector DubinsHallway::achievedGoal() const { return (Vector(2) << static_cast<float>(x_), static_cast<float>(y_)).finished(); }
+
+Vector DubinsHallway::obsOffset() const { return (Vector(4) << map_.width() / 2, map_.height() / 2, 0, 0).finished(); }
+Vector DubinsHallway::obsScale() const { return (Vector(4) << map_.width() / 2, map_.height() / 2, 1, 1).finished(); }
+Vector DubinsHallway::goalOffset() const { return obsOffset().head(2); }
+Vector DubinsHallway::goalScale() const { return obsScale().head(2); }
+
+}  // namespace gcp::core

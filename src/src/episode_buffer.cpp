@@ -1,0 +1,150 @@
+#include "gcp_core/replay/episode_buffer.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace gcp::core {
+namespace {
+Matrix stack(const std::vector<Vector>& cols, Eigen::Index rows) {
+  Matrix m(rows, static_cast<Eigen::Index>(cols.size()));
+  for (std::size_t i = 0; i < cols.size(); ++i) m.col(static_cast<Eigen::Index>(i)) = cols[i];
+  return m;
+}
+}  // namespace
+
+void EpisodeWriter::begin(const Vector& obs, const Vector& ag, const Vector& env_goal) {
+  obs_ = {obs};
+  ag_ = {ag};
+  actions_.clear();
+  bg_.clear();
+  fg_.clear();
+  paths_.clear();
+  env_goal_ = env_goal;
+  terminal_ = false;
+}
+
+void EpisodeWriter::add(const Vector& action, const Vector& bg, const Vector& fg, const StepResult& step, const Vector& next_ag) {
+  actions_.push_back(action);
+  bg_.push_back(bg);
+  fg_.push_back(fg);
+  paths_.push_back(step.achieved_path);
+  obs_.push_back(step.obs);
+  ag_.push_back(next_ag);
+  terminal_ = step.terminal;
+}
+
+Episode EpisodeWriter::finish() {
+  if (actions_.empty()) throw std::logic_error("EpisodeWriter::finish on an empty episode");
+  Episode e;
+  const Eigen::Index g = ag_[0].size();
+  e.obs = stack(obs_, obs_[0].size());
+  e.ag = stack(ag_, g);
+  e.actions = stack(actions_, actions_[0].size());
+  e.bg = stack(bg_, g);
+  e.fg = stack(fg_, g);
+  e.substeps = static_cast<int>(paths_[0].cols());
+  e.paths.resize(g, static_cast<Eigen::Index>(paths_.size()) * e.substeps);
+  for (std::size_t t = 0; t < paths_.size(); ++t) e.paths.middleCols(static_cast<Eigen::Index>(t) * e.substeps, e.substeps) = paths_[t];
+  e.env_goal = env_goal_;
+  e.env_terminal = terminal_;
+  return e;
+}
+
+EpisodeBuffer::EpisodeBuffer(long capacity, const Env& env, const Planner& planner, const AgentSpec& spec, const HerConfig& her)
+    : capacity_(capacity), env_(env), planner_(planner), spec_(spec), her_(her) {}
+
+void EpisodeBuffer::add(Episode ep) {
+  transitions_ += ep.length();
+  episodes_.push_back(std::move(ep));
+  bool dropped = false;
+  while (transitions_ > capacity_ && episodes_.size() > 1) {
+    transitions_ -= episodes_.front().length();
+    episodes_.pop_front();
+    dropped = true;
+  }
+  if (dropped) {
+    cumulative_.clear();
+    long c = 0;
+    for (const auto& e : episodes_) cumulative_.push_back(c += e.length());
+  } else {
+    cumulative_.push_back(transitions_);
+  }
+}
+
+SacBatch EpisodeBuffer::sample(int n, const InputBuilder& inputs, Rng& rng, SampledGoals* out) const {
+  if (transitions_ == 0) throw std::logic_error("sampling an empty replay buffer: collect episodes first (raise learning start)");
+  const Eigen::Index g = env_.goalDim();
+  SampledGoals sg;
+  sg.bg.resize(g, n);
+  sg.fg.resize(g, n);
+  sg.next_bg.resize(g, n);
+  sg.episode.resize(n);
+  sg.step.resize(n);
+  sg.relabelled.resize(n);
+  SacBatch b;
+  b.action.resize(env_.actionDim(), n);
+  b.reward.resize(n);
+  b.terminal.resize(n);
+  std::vector<Eigen::Index> need_plan;
+
+  const bool two = spec_.twoGoals();
+  for (int i = 0; i < n; ++i) {
+    const long flat = static_cast<long>(rng.uniformInt(0, transitions_ - 1));
+    const auto e = static_cast<std::size_t>(std::upper_bound(cumulative_.begin(), cumulative_.end(), flat) - cumulative_.begin());
+    const Episode& ep = episodes_[e];
+    const int t = static_cast<int>(flat - (e == 0 ? 0 : cumulative_[e - 1]));
+    const int tmax = ep.length();  // index of the last state
+    Vector bg = ep.bg.col(t), fg = two ? Vector(ep.fg.col(t)) : bg;
+    bool relabel = false;
+    if (two) {
+      if ((her_.relabel_bg || her_.relabel_fg) && rng.bernoulli(her_.relabel_prob)) {
+        // achieved goals of two future states s_k, k in [t + 1, t_max]; the nearer one becomes bg
+        const long t1 = rng.uniformInt(t + 1, tmax), t2 = rng.uniformInt(t + 1, tmax);
+        if (her_.relabel_bg) bg = ep.ag.col(std::min(t1, t2));
+        if (her_.relabel_fg) fg = ep.ag.col(std::max(t1, t2));
+        relabel = true;
+      }
+    } else if ((her_.relabel_bg || her_.relabel_fg) && rng.bernoulli(her_.relabel_prob)) {
+      bg = fg = ep.ag.col(rng.uniformInt(t + 1, tmax));
+      relabel = true;
+    }
+    const auto path = ep.path(t);
+    const auto next_obs = ep.obs.col(t + 1);
+    b.reward[i] = xgcReward(env_, path, next_obs, bg);
+    const bool term = xgcTerminal(env_, path, next_obs, fg);
+    b.terminal[i] = term ? 1.f : 0.f;
+    sg.bg.col(i) = bg;
+    sg.fg.col(i) = fg;
+    sg.next_bg.col(i) = bg;  // eq. 5, "otherwise" branch; the goal-fixed GC-MDP always keeps it
+    if (two && !term && env_.reached(path, bg)) need_plan.push_back(i);
+    b.action.col(i) = ep.actions.col(t);
+    sg.episode[i] = static_cast<int>(e);
+    sg.step[i] = t;
+    sg.relabelled[i] = relabel;
+  }
+
+  if (!need_plan.empty()) {  // eq. 5: bg_{t+1} = plan(s_{t+1}, fg)[0], all queries of the batch in one call
+    Matrix from(g, static_cast<Eigen::Index>(need_plan.size())), finals(g, from.cols());
+    for (std::size_t k = 0; k < need_plan.size(); ++k) {
+      const Eigen::Index i = need_plan[k];
+      from.col(static_cast<Eigen::Index>(k)) = episodes_[sg.episode[i]].ag.col(sg.step[i] + 1);
+      finals.col(static_cast<Eigen::Index>(k)) = sg.fg.col(i);
+    }
+    const Matrix first = planner_.firstGoals(from, finals);
+    for (std::size_t k = 0; k < need_plan.size(); ++k) sg.next_bg.col(need_plan[k]) = first.col(static_cast<Eigen::Index>(k));
+    sg.planner_queries = static_cast<int>(need_plan.size());
+  }
+
+  b.input.resize(inputs.dim(), n);
+  b.next_input.resize(inputs.dim(), n);
+  for (int i = 0; i < n; ++i) {
+    const Episode& ep = episodes_[sg.episode[i]];
+    const int t = sg.step[i];
+    inputs.build(ep.obs.col(t), ep.ag.col(t), sg.bg.col(i), sg.fg.col(i), b.input.col(i));
+    inputs.build(ep.obs.col(t + 1), ep.ag.col(t + 1), sg.next_bg.col(i), sg.fg.col(i), b.next_input.col(i));
+  }
+  if (out != nullptr) *out = std::move(sg);
+  return b;
+}
+
+}  // namespace gcp::core

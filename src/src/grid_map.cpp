@@ -1,0 +1,78 @@
+#include "gcp_core/env/grid_map.h"
+
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <vector>
+
+namespace gcp::core {
+
+GridMap::GridMap(const std::string& ascii, double cell_size) : cell_(cell_size) {
+  if (!(cell_size > 0)) throw UsageError("map cell_size must be positive");
+  std::vector<std::string> lines;
+  std::istringstream in(ascii);
+  for (std::string line; std::getline(in, line);) {
+    while (!line.empty() && (line.back() == '\r' || line.back() == ' ')) line.pop_back();
+    if (!line.empty()) lines.push_back(line);
+  }
+  if (lines.empty()) throw UsageError("map grid is empty");
+  rows_ = static_cast<int>(lines.size());
+  cols_ = static_cast<int>(lines[0].size());
+  for (int r = 0; r < rows_; ++r)
+    if (static_cast<int>(lines[r].size()) != cols_)
+      throw UsageError("map grid row " + std::to_string(r + 1) + " has " + std::to_string(lines[r].size()) +
+                       " cells, the first row has " + std::to_string(cols_));
+  for (int r = rows_ - 1; r >= 0; --r) cells_ += lines[r];
+}
+
+bool GridMap::wallCell(int cx, int cy) const {
+  if (cx < 0 || cy < 0 || cx >= cols_ || cy >= rows_) return true;
+  return cells_[static_cast<std::size_t>(cy) * cols_ + cx] == '#';
+}
+
+bool GridMap::free(double x, double y) const {
+  if (!inside(x, y)) return false;
+  return !wallCell(static_cast<int>(std::floor(x / cell_)), static_cast<int>(std::floor(y / cell_)));
+}
+
+bool GridMap::freeWithMargin(double x, double y, double margin) const {
+  if (!free(x, y)) return false;
+  static const double d = std::sqrt(0.5);
+  const double dirs[8][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}, {d, d}, {d, -d}, {-d, d}, {-d, -d}};
+  for (const auto& dir : dirs)
+    if (!free(x + margin * dir[0], y + margin * dir[1])) return false;
+  return true;
+}
+
+bool GridMap::segmentFree(double ax, double ay, double bx, double by) const {
+  if (!free(ax, ay) || !free(bx, by)) return false;
+  int cx = static_cast<int>(std::floor(ax / cell_)), cy = static_cast<int>(std::floor(ay / cell_));
+  const int ex = static_cast<int>(std::floor(bx / cell_)), ey = static_cast<int>(std::floor(by / cell_));
+  const double dx = bx - ax, dy = by - ay;
+  const int sx = dx > 0 ? 1 : -1, sy = dy > 0 ? 1 : -1;
+  const double inf = std::numeric_limits<double>::infinity();
+  double tmx = dx != 0 ? (((cx + (sx > 0)) * cell_) - ax) / dx : inf;
+  double tmy = dy != 0 ? (((cy + (sy > 0)) * cell_) - ay) / dy : inf;
+  const double tdx = dx != 0 ? cell_ / std::abs(dx) : inf, tdy = dy != 0 ? cell_ / std::abs(dy) : inf;
+  for (int guard = 0; guard < 4 * (rows_ + cols_) + 4; ++guard) {
+    if (wallCell(cx, cy)) return false;
+    if (cx == ex && cy == ey) return true;
+    if (std::abs(tmx - tmy) < 1e-12) {  // through a corner: both neighbours must be free
+      if (wallCell(cx + sx, cy) || wallCell(cx, cy + sy)) return false;
+      cx += sx;
+      cy += sy;
+      tmx += tdx;
+      tmy += tdy;
+    } else if (tmx < tmy) {
+      cx += sx;
+      tmx += tdx;
+    } else {
+      cy += sy;
+      tmy += tdy;
+    }
+    if (std::min(tmx, tmy) > 1.0 + 1e-12 && !(cx == ex && cy == ey)) return !wallCell(ex, ey);
+  }
+  return true;
+}
+
+}  // namespace gcp::core

@@ -1,0 +1,178 @@
+#include "gcp_core/nn/mlp.h"
+
+#include <cmath>
+#include <istream>
+#include <ostream>
+
+namespace gcp::core {
+namespace {
+
+void writeMatrix(std::ostream& os, const Matrix& m) {
+  const std::int64_t r = m.rows(), c = m.cols();
+  os.write(reinterpret_cast<const char*>(&r), sizeof r);
+  os.write(reinterpret_cast<const char*>(&c), sizeof c);
+  os.write(reinterpret_cast<const char*>(m.data()), static_cast<std::streamsize>(sizeof(float) * r * c));
+}
+
+void readMatrix(std::istream& is, Matrix& m) {
+  std::int64_t r = 0, c = 0;
+  is.read(reinterpret_cast<char*>(&r), sizeof r);
+  is.read(reinterpret_cast<char*>(&c), sizeof c);
+  if (!is || r < 0 || c < 0 || r > (1 << 20) || c > (1 << 20)) throw UsageError("checkpoint is truncated or corrupt");
+  if (m.size() != 0 && (m.rows() != r || m.cols() != c))
+    throw UsageError("checkpoint layer shape " + std::to_string(r) + "x" + std::to_string(c) + " does not match the configured " +
+                     std::to_string(m.rows()) + "x" + std::to_string(m.cols()));
+  m.resize(r, c);
+  is.read(reinterpret_cast<char*>(m.data()), static_cast<std::streamsize>(sizeof(float) * r * c));
+  if (!is) throw UsageError("checkpoint is truncated");
+}
+
+void writeVector(std::ostream& os, const Vector& v) { writeMatrix(os, Matrix(v)); }
+void readVector(std::istream& is, Vector& v) {
+  Matrix m(v.size(), v.size() ? 1 : 0);
+  readMatrix(is, m);
+  v = m.col(0);
+}
+
+}  // namespace
+
+Mlp::Mlp(int in, const std::vector<int>& hidden, int out, Rng& rng) {
+  std::vector<int> sizes{in};
+  sizes.insert(sizes.end(), hidden.begin(), hidden.end());
+  sizes.push_back(out);
+  for (std::size_t i = 0; i + 1 < sizes.size(); ++i) {
+    Linear l;
+    const float bound = 1.0f / std::sqrt(static_cast<float>(sizes[i]));
+    l.w.resize(sizes[i + 1], sizes[i]);
+    l.b.resize(sizes[i + 1]);
+    for (Eigen::Index k = 0; k < l.w.size(); ++k) l.w.data()[k] = static_cast<float>(rng.uniform(-bound, bound));
+    for (Eigen::Index k = 0; k < l.b.size(); ++k) l.b[k] = static_cast<float>(rng.uniform(-bound, bound));
+    l.gw = Matrix::Zero(l.w.rows(), l.w.cols());
+    l.gb = Vector::Zero(l.b.size());
+    layers_.push_back(std::move(l));
+  }
+  acts_.resize(layers_.size() + 1);
+}
+
+const Matrix& Mlp::forward(const Matrix& x) {
+  acts_[0] = x;
+  for (std::size_t i = 0; i < layers_.size(); ++i) {
+    Matrix& y = acts_[i + 1];
+    y.resize(layers_[i].w.rows(), x.cols());
+    y.noalias() = layers_[i].w * acts_[i];
+    y.colwise() += layers_[i].b;
+    if (i + 1 < layers_.size()) y = y.cwiseMax(0.0f);
+  }
+  return acts_.back();
+}
+
+void Mlp::backward(const Matrix& dout, Matrix* dx, bool accumulate) {
+  delta_ = dout;
+  for (std::size_t i = layers_.size(); i-- > 0;) {
+    Linear& l = layers_[i];
+    if (accumulate) {
+      l.gw.noalias() += delta_ * acts_[i].transpose();
+      l.gb += delta_.rowwise().sum();
+    }
+    if (i == 0 && dx == nullptr) break;
+    delta_next_.resize(l.w.cols(), delta_.cols());
+    delta_next_.noalias() = l.w.transpose() * delta_;
+    if (i > 0) delta_next_ = (acts_[i].array() > 0.0f).select(delta_next_, 0.0f);
+    std::swap(delta_, delta_next_);
+  }
+  if (dx != nullptr) *dx = delta_;
+}
+
+void Mlp::zeroGrad() {
+  for (auto& l : layers_) {
+    l.gw.setZero();
+    l.gb.setZero();
+  }
+}
+
+void Mlp::polyak(const Mlp& other, float tau) {
+  for (std::size_t i = 0; i < layers_.size(); ++i) {
+    layers_[i].w = tau * other.layers_[i].w + (1.0f - tau) * layers_[i].w;
+    layers_[i].b = tau * other.layers_[i].b + (1.0f - tau) * layers_[i].b;
+  }
+}
+
+void Mlp::save(std::ostream& os) const {
+  const std::int64_t n = static_cast<std::int64_t>(layers_.size());
+  os.write(reinterpret_cast<const char*>(&n), sizeof n);
+  for (const auto& l : layers_) {
+    writeMatrix(os, l.w);
+    writeVector(os, l.b);
+  }
+}
+
+void Mlp::load(std::istream& is) {
+  std::int64_t n = 0;
+  is.read(reinterpret_cast<char*>(&n), sizeof n);
+  if (!is || n != static_cast<std::int64_t>(layers_.size()))
+    throw UsageError("checkpoint has " + std::to_string(n) + " layers, the configured network has " + std::to_string(layers_.size()));
+  for (auto& l : layers_) {
+    readMatrix(is, l.w);
+    readVector(is, l.b);
+  }
+}
+
+Adam::Adam(const Mlp& net, float lr, float beta1, float beta2, float eps) : lr_(lr), beta1_(beta1), beta2_(beta2), eps_(eps) {
+  for (const auto& l : net.layers()) {
+    mw_.push_back(Matrix::Zero(l.w.rows(), l.w.cols()));
+    vw_.push_back(Matrix::Zero(l.w.rows(), l.w.cols()));
+    mb_.push_back(Vector::Zero(l.b.size()));
+    vb_.push_back(Vector::Zero(l.b.size()));
+  }
+}
+
+void Adam::step(Mlp& net) {
+  ++t_;
+  const float c1 = 1.0f - std::pow(beta1_, static_cast<float>(t_));
+  const float c2 = 1.0f - std::pow(beta2_, static_cast<float>(t_));
+  const float step = lr_ * std::sqrt(c2) / c1;
+  const float eps = eps_ * std::sqrt(c2);  // same update as lr * mhat / (sqrt(vhat) + eps)
+  auto& layers = net.layers();
+  for (std::size_t i = 0; i < layers.size(); ++i) {
+    mw_[i] = beta1_ * mw_[i] + (1.0f - beta1_) * layers[i].gw;
+    vw_[i] = beta2_ * vw_[i] + (1.0f - beta2_) * layers[i].gw.cwiseAbs2();
+    layers[i].w.array() -= step * mw_[i].array() / (vw_[i].array().sqrt() + eps);
+    mb_[i] = beta1_ * mb_[i] + (1.0f - beta1_) * layers[i].gb;
+    vb_[i] = beta2_ * vb_[i] + (1.0f - beta2_) * layers[i].gb.cwiseAbs2();
+    layers[i].b.array() -= step * mb_[i].array() / (vb_[i].array().sqrt() + eps);
+  }
+}
+
+void Adam::save(std::ostream& os) const {
+  const std::int64_t t = t_;
+  os.write(reinterpret_cast<const char*>(&t), sizeof t);
+  for (std::size_t i = 0; i < mw_.size(); ++i) {
+    writeMatrix(os, mw_[i]);
+    writeMatrix(os, vw_[i]);
+    writeVector(os, mb_[i]);
+    writeVector(os, vb_[i]);
+  }
+}
+
+void Adam::load(std::istream& is) {
+  std::int64_t t = 0;
+  is.read(reinterpret_cast<char*>(&t), sizeof t);
+  t_ = t;
+  for (std::size_t i = 0; i < mw_.size(); ++i) {
+    readMatrix(is, mw_[i]);
+    readMatrix(is, vw_[i]);
+    readVector(is, mb_[i]);
+    readVector(is, vb_[i]);
+  }
+}
+
+float ScalarAdam::step(float param, float grad) {
+  ++t;
+  m = 0.9f * m + 0.1f * grad;
+  v = 0.999f * v + 0.001f * grad * grad;
+  const float mhat = m / (1.0f - std::pow(0.9f, static_cast<float>(t)));
+  const float vhat = v / (1.0f - std::pow(0.999f, static_cast<float>(t)));
+  return param - lr * mhat / (std::sqrt(vhat) + 1e-8f);
+}
+
+}  // namespace gcp::core

@@ -1,0 +1,56 @@
+#include "gcp_core/env/registry.h"
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+
+#include "gcp_core/env/dubins_hallway.h"
+#include "gcp_core/planner/graph_planner.h"
+#include "gcp_core/util/yaml_util.h"
+
+namespace gcp::core {
+namespace fs = std::filesystem;
+
+std::string configDir() {
+  if (const char* d = std::getenv("GCP_CONFIG_DIR")) return d;
+  return GCP_CORE_CONFIG_DIR;
+}
+
+std::vector<std::string> environmentNames() {
+  std::vector<std::string> names;
+  const fs::path dir = fs::path(configDir()) / "envs";
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(dir, ec))
+    if (e.path().extension() == ".yaml") names.push_back(e.path().stem().string());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+YAML::Node loadEnvConfig(const std::string& name) {
+  const auto names = environmentNames();
+  if (std::find(names.begin(), names.end(), name) == names.end()) {
+    std::string list;
+    for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
+    throw UsageError("unknown environment '" + name + "'; available: " + (list.empty() ? "(none found in " + configDir() + "/envs)" : list));
+  }
+  return loadYamlFile((fs::path(configDir()) / "envs" / (name + ".yaml")).string());
+}
+
+std::unique_ptr<Env> makeEnv(const YAML::Node& c) {
+  const auto name = as<std::string>(need(c, "name", "env"), "env.name");
+  if (name == "dubins_hallway") return std::make_unique<DubinsHallway>(c);
+  throw UsageError("environment YAML names an unknown environment type '" + name + "'");
+}
+
+std::unique_ptr<Planner> makePlanner(const YAML::Node& c, const Env& env) {
+  const auto p = need(c, "planner", "env");
+  const auto type = as<std::string>(need(p, "type", "env.planner"), "env.planner.type");
+  if (type == "graph") {
+    const auto* d = dynamic_cast<const DubinsHallway*>(&env);
+    if (d == nullptr) throw UsageError("planner type 'graph' needs a 2-D map environment");
+    return std::make_unique<GraphPlanner>(GraphPlanner::fromYaml(p, d->map(), env.goalRadius()));
+  }
+  throw UsageError("unknown planner type '" + type + "'; expected graph");
+}
+
+}  // namespace gcp::core

@@ -1,0 +1,172 @@
+#include "gcp_core/sac/sac.h"
+
+#include <malloc.h>
+
+#include <cmath>
+#include <istream>
+#include <ostream>
+
+namespace gcp::core {
+namespace {
+constexpr float kTanhEps = 1e-6f;  // keeps log(1 - tanh^2) finite at saturation
+const float kHalfLog2Pi = 0.5f * std::log(2.0f * static_cast<float>(M_PI));
+}  // namespace
+
+Sac::Sac(int input_dim, int action_dim, const SacConfig& config, Rng& rng)
+    : input_dim_(input_dim),
+      action_dim_(action_dim),
+      config_(config),
+      actor_(input_dim, config.hidden, 2 * action_dim, rng),
+      log_alpha_(std::log(config.init_alpha)),
+      target_entropy_(-static_cast<float>(action_dim)) {
+  // The update allocates batch-sized temporaries; above glibc's mmap threshold each would be a fresh
+  // mapping, page-faulted in and unmapped again on every update. Keep them on the heap.
+  mallopt(M_MMAP_THRESHOLD, 256 << 20);
+  mallopt(M_TRIM_THRESHOLD, 512 << 20);
+  for (int i = 0; i < 2; ++i) {
+    critics_[i] = Mlp(input_dim + action_dim, config.hidden, 1, rng);
+    targets_[i] = critics_[i];
+    critic_opt_[i] = Adam(critics_[i], config.critic_lr);
+  }
+  actor_opt_ = Adam(actor_, config.actor_lr);
+  alpha_opt_.lr = config.alpha_lr;
+}
+
+Matrix Sac::criticInput(const Matrix& input, const Matrix& action) const {
+  Matrix x(input_dim_ + action_dim_, input.cols());
+  x.topRows(input_dim_) = input;
+  x.bottomRows(action_dim_) = action;
+  return x;
+}
+
+Matrix Sac::noise(Eigen::Index cols, Rng& rng) const {
+  Matrix eps(action_dim_, cols);
+  for (Eigen::Index k = 0; k < eps.size(); ++k) eps.data()[k] = static_cast<float>(rng.normal());
+  return eps;
+}
+
+Sac::Sample Sac::sampleWithNoise(const Matrix& input, const Matrix& eps) {
+  const Matrix& out = actor_.forward(input);
+  Sample s;
+  s.mean = out.topRows(action_dim_);
+  s.raw_log_std = out.bottomRows(action_dim_);
+  const float lo = config_.log_std_min, hi = config_.log_std_max;
+  s.log_std = (lo + 0.5f * (hi - lo) * (s.raw_log_std.array().tanh() + 1.0f)).matrix();
+  s.std = s.log_std.array().exp().matrix();
+  s.eps = eps;
+  const Matrix u = s.mean + s.std.cwiseProduct(eps);
+  s.action = u.array().tanh().matrix();
+  const Eigen::ArrayXXf per_dim = -0.5f * eps.array().square() - s.log_std.array() - kHalfLog2Pi -
+                                  (1.0f - s.action.array().square() + kTanhEps).log();
+  s.log_prob = per_dim.colwise().sum().transpose();
+  return s;
+}
+
+Matrix Sac::act(const Matrix& input, bool deterministic, Rng& rng) {
+  if (deterministic) return actor_.forward(input).topRows(action_dim_).array().tanh().matrix();
+  return sampleWithNoise(input, noise(input.cols(), rng)).action;
+}
+
+Vector Sac::q(const Matrix& input, const Matrix& action) {
+  const Matrix x = criticInput(input, action);
+  const Vector q1 = critics_[0].forward(x).row(0).transpose();
+  const Vector q2 = critics_[1].forward(x).row(0).transpose();
+  return q1.cwiseMin(q2);
+}
+
+Matrix Sac::actorOutputGrad(const Matrix& input, const Sample& s, float* loss) {
+  const auto n = static_cast<float>(input.cols());
+  const float alpha = this->alpha();
+  const Matrix x = criticInput(input, s.action);
+  const Eigen::RowVectorXf q1 = critics_[0].forward(x);
+  const Eigen::RowVectorXf q2 = critics_[1].forward(x);
+  // d loss / d q_i for the critic that is the minimum of each column
+  const Eigen::RowVectorXf pick1 = (q1.array() <= q2.array()).cast<float>();
+  Matrix dx1, dx2;
+  critics_[0].backward(Matrix(-pick1 / n), &dx1, false);
+  critics_[1].backward(Matrix(-(1.0f - pick1.array()).matrix() / n), &dx2, false);
+  const Matrix dloss_da = dx1.bottomRows(action_dim_) + dx2.bottomRows(action_dim_);
+  if (loss != nullptr) *loss = (alpha * s.log_prob.transpose().array() - q1.array().min(q2.array())).mean();
+
+  const Eigen::ArrayXXf a = s.action.array();
+  const Eigen::ArrayXXf one_minus_a2 = 1.0f - a.square();
+  const Eigen::ArrayXXf dlogp_du = 2.0f * a * one_minus_a2 / (one_minus_a2 + kTanhEps);
+  const Eigen::ArrayXXf dloss_du = (alpha / n) * dlogp_du + dloss_da.array() * one_minus_a2;
+  const Eigen::ArrayXXf dloss_dlogstd = -(alpha / n) + dloss_du * s.std.array() * s.eps.array();
+  const float lo = config_.log_std_min, hi = config_.log_std_max;
+  const Eigen::ArrayXXf th = s.raw_log_std.array().tanh();
+  Matrix dout(2 * action_dim_, input.cols());
+  dout.topRows(action_dim_) = dloss_du.matrix();
+  dout.bottomRows(action_dim_) = (dloss_dlogstd * 0.5f * (hi - lo) * (1.0f - th.square())).matrix();
+  return dout;
+}
+
+SacStats Sac::update(const SacBatch& b, Rng& rng) {
+  SacStats st;
+  const auto n = static_cast<float>(b.input.cols());
+  const float alpha = this->alpha();
+
+  // Critic target: r + gamma (1 - term) (min Q_targ(s', a') - alpha log pi(a'|s')).
+  const Sample next = sampleWithNoise(b.next_input, noise(b.next_input.cols(), rng));
+  const Matrix xn = criticInput(b.next_input, next.action);
+  const Eigen::RowVectorXf tq1 = targets_[0].forward(xn);
+  const Eigen::RowVectorXf tq2 = targets_[1].forward(xn);
+  const Eigen::ArrayXf soft = tq1.array().min(tq2.array()).transpose() - alpha * next.log_prob.array();
+  const Eigen::RowVectorXf y = (b.reward.array() + config_.gamma * (1.0f - b.terminal.array()) * soft).transpose();
+
+  const Matrix x = criticInput(b.input, b.action);
+  for (int i = 0; i < 2; ++i) {
+    const Eigen::RowVectorXf qi = critics_[i].forward(x);
+    const Eigen::RowVectorXf diff = qi - y;
+    st.critic_loss += diff.squaredNorm() / n;
+    if (i == 0) st.q_mean = qi.mean();
+    critics_[i].zeroGrad();
+    critics_[i].backward(Matrix((2.0f / n) * diff), nullptr);
+    critic_opt_[i].step(critics_[i]);
+  }
+
+  // Actor: minimise mean(alpha log pi - min Q) through the reparameterised sample.
+  const Sample cur = sampleWithNoise(b.input, noise(b.input.cols(), rng));
+  const Matrix dout = actorOutputGrad(b.input, cur, &st.actor_loss);
+  actor_.zeroGrad();
+  actor_.backward(dout, nullptr);  // the actor's cache still holds the forward pass of `cur`
+  actor_opt_.step(actor_);
+
+  // Temperature: d/dlog_alpha of -alpha (log pi + target_entropy).
+  st.entropy = -cur.log_prob.mean();
+  if (config_.auto_alpha) {
+    const float grad = -alpha * (cur.log_prob.array() + target_entropy_).mean();
+    log_alpha_ = alpha_opt_.step(log_alpha_, grad);
+  }
+  st.alpha = this->alpha();
+
+  for (int i = 0; i < 2; ++i) targets_[i].polyak(critics_[i], config_.tau);
+  return st;
+}
+
+void Sac::save(std::ostream& os) const {
+  actor_.save(os);
+  for (int i = 0; i < 2; ++i) {
+    critics_[i].save(os);
+    targets_[i].save(os);
+  }
+  actor_opt_.save(os);
+  for (const auto& o : critic_opt_) o.save(os);
+  os.write(reinterpret_cast<const char*>(&log_alpha_), sizeof log_alpha_);
+  os.write(reinterpret_cast<const char*>(&alpha_opt_), sizeof alpha_opt_);
+}
+
+void Sac::load(std::istream& is) {
+  actor_.load(is);
+  for (int i = 0; i < 2; ++i) {
+    critics_[i].load(is);
+    targets_[i].load(is);
+  }
+  actor_opt_.load(is);
+  for (auto& o : critic_opt_) o.load(is);
+  is.read(reinterpret_cast<char*>(&log_alpha_), sizeof log_alpha_);
+  is.read(reinterpret_cast<char*>(&alpha_opt_), sizeof alpha_opt_);
+  if (!is) throw UsageError("checkpoint is truncated");
+}
+
+}  // namespace gcp::core

@@ -1,0 +1,197 @@
+#include "gcp_core/train/trainer.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <sstream>
+
+#include "gcp_core/env/registry.h"
+
+namespace gcp::core {
+namespace fs = std::filesystem;
+namespace {
+constexpr char kMagic[8] = {'G', 'C', 'P', 'C', 'K', 'P', 'T', '1'};
+
+std::string num(double v) {
+  if (std::isnan(v)) return "nan";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
+
+std::string duration(double s) {
+  if (!std::isfinite(s) || s < 0) return "?";
+  const long t = std::lround(s);
+  std::ostringstream o;
+  if (t >= 3600) o << t / 3600 << "h";
+  if (t >= 60) o << std::setw(t >= 3600 ? 2 : 1) << std::setfill('0') << (t % 3600) / 60 << "m";
+  o << std::setw(t >= 60 ? 2 : 1) << std::setfill('0') << t % 60 << "s";
+  return o.str();
+}
+
+/// Running means of the figures logged to train.csv.
+struct Window {
+  double ret = 0, success = 0, switches = 0, len = 0;
+  int episodes = 0;
+  double critic = 0, actor = 0, alpha = 0, entropy = 0, q = 0;
+  int updates = 0;
+};
+}  // namespace
+
+void saveCheckpoint(const std::string& path, const Sac& sac, long step) {
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream os(tmp, std::ios::binary);
+    if (!os) throw UsageError("cannot write checkpoint " + tmp);
+    os.write(kMagic, sizeof kMagic);
+    const std::int64_t s = step;
+    os.write(reinterpret_cast<const char*>(&s), sizeof s);
+    sac.save(os);
+    if (!os) throw UsageError("writing checkpoint " + tmp + " failed (disk full?)");
+  }
+  fs::rename(tmp, path);
+}
+
+long loadCheckpoint(const std::string& path, Sac& sac) {
+  std::ifstream is(path, std::ios::binary);
+  if (!is) throw UsageError("cannot read checkpoint " + path);
+  char magic[8];
+  is.read(magic, sizeof magic);
+  if (!is || !std::equal(magic, magic + 8, kMagic)) throw UsageError(path + " is not a gcp checkpoint");
+  std::int64_t step = 0;
+  is.read(reinterpret_cast<char*>(&step), sizeof step);
+  sac.load(is);
+  return step;
+}
+
+RunRngs::RunRngs(std::uint64_t seed)
+    : init(seed * 5 + 0), env(seed * 5 + 1), act(seed * 5 + 2), learn(seed * 5 + 3), eval(seed * 5 + 4) {}
+
+Trainer::Trainer(TrainConfig config)
+    : config_(std::move(config)), spec_(AgentSpec::parse(config_.agent)), rngs_(config_.seed) {
+  Eigen::setNbThreads(config_.threads);
+  env_ = makeEnv(config_.env_config);
+  eval_env_ = makeEnv(config_.env_config);
+  planner_ = makePlanner(config_.env_config, *env_);
+  inputs_ = std::make_unique<InputBuilder>(*env_, spec_.twoGoals());
+  sac_ = std::make_unique<Sac>(inputs_->dim(), env_->actionDim(), config_.sac, rngs_.init);
+  buffer_ = std::make_unique<EpisodeBuffer>(config_.buffer_capacity, *env_, *planner_, spec_, config_.her);
+}
+
+EvalSummary Trainer::evaluateNow() {
+  const int per_case = eval_env_->deterministic() ? 1 : config_.eval_episodes;
+  return evaluate(*eval_env_, *planner_, spec_, *sac_, *inputs_, eval_env_->evalCases(), per_case, rngs_.eval);
+}
+
+void Trainer::run(const std::string& out, std::ostream& log) {
+  fs::create_directories(out);
+  {
+    std::ofstream cfg(fs::path(out) / "config.yaml");
+    cfg << config_.toYaml() << "\n";
+  }
+  std::ofstream train_csv(fs::path(out) / "train.csv"), eval_csv(fs::path(out) / "eval.csv");
+  if (!train_csv || !eval_csv) throw UsageError("cannot write CSV files in " + out);
+  train_csv << "step,episodes,episode_return,success,episode_length,goal_switches,critic_loss,actor_loss,alpha,entropy,q_mean,"
+               "steps_per_s\n";
+  eval_csv << "step,success_rate,mean_time_to_goal,mean_return,episodes\n";
+  const std::string ckpt = (fs::path(out) / "checkpoint.bin").string();
+
+  Env& env = *env_;
+  GoalTracker tracker(*planner_, spec_);
+  EpisodeWriter writer;
+  Window w;
+  double ep_ret = 0;
+  bool ep_success = false;
+  bool need_reset = true;
+  double last_success = std::nan("");
+  const auto start = std::chrono::steady_clock::now();
+  auto last_print = start;
+  auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
+
+  auto do_eval = [&](long step) {
+    const EvalSummary s = evaluateNow();
+    last_success = s.success_rate;
+    eval_csv << step << "," << num(s.success_rate) << "," << num(s.mean_time_to_goal) << "," << num(s.mean_return) << ","
+             << s.episodes << "\n";
+    eval_csv.flush();
+    saveCheckpoint(ckpt, *sac_, step);
+  };
+  do_eval(0);
+
+  Vector input(inputs_->dim());
+  for (long step = 0; step < config_.steps; ++step) {
+    if (need_reset) {
+      env.reset(rngs_.env);
+      tracker.reset(env.achievedGoal(), env.envGoal());
+      writer.begin(env.observation(), env.achievedGoal(), env.envGoal());
+      ep_ret = 0;
+      ep_success = false;
+      need_reset = false;
+    }
+    const Vector obs = env.observation(), ag = env.achievedGoal();
+    const Vector bg = tracker.storedBg();
+    const Vector fg = spec_.twoGoals() ? tracker.fg() : bg;
+    Vector action(env.actionDim());
+    if (step < config_.random_steps) {
+      for (Eigen::Index k = 0; k < action.size(); ++k) action[k] = static_cast<float>(rngs_.act.uniform(-1.0, 1.0));
+    } else {
+      inputs_->build(obs, ag, bg, fg, input);
+      action = sac_->act(input, false, rngs_.act).col(0);
+    }
+    const StepResult r = env.step(action);
+    const Vector next_ag = env.achievedGoal();
+    writer.add(action, bg, fg, r, next_ag);
+    ep_ret += r.reward;
+    ep_success = ep_success || (r.terminal && !env.failed(r.obs));
+    const bool done = r.terminal || r.truncated;
+    if (!done) tracker.update(env, r);
+    if (done) {
+      w.switches += tracker.switches();
+      w.len += writer.length();
+      buffer_->add(writer.finish());
+      w.ret += ep_ret;
+      w.success += ep_success ? 1 : 0;
+      ++w.episodes;
+      need_reset = true;
+    }
+
+    if (step + 1 > config_.random_steps && buffer_->transitions() > 0) {
+      for (int u = 0; u < config_.updates_per_step; ++u) {
+        const SacBatch b = buffer_->sample(config_.sac.batch_size, *inputs_, rngs_.learn);
+        const SacStats st = sac_->update(b, rngs_.learn);
+        w.critic += st.critic_loss;
+        w.actor += st.actor_loss;
+        w.alpha += st.alpha;
+        w.entropy += st.entropy;
+        w.q += st.q_mean;
+        ++w.updates;
+      }
+    }
+
+    const long done_steps = step + 1;
+    if (done_steps % 1000 == 0) {
+      const double e = std::max(1, w.episodes), u = std::max(1, w.updates);
+      train_csv << done_steps << "," << w.episodes << "," << num(w.ret / e) << "," << num(w.success / e) << "," << num(w.len / e)
+                << "," << num(w.switches / e) << "," << num(w.critic / u) << "," << num(w.actor / u) << "," << num(w.alpha / u)
+                << "," << num(w.entropy / u) << "," << num(w.q / u) << "," << num(done_steps / elapsed()) << "\n";
+      train_csv.flush();
+      w = Window{};
+    }
+    if (done_steps % config_.eval_every == 0) do_eval(done_steps);
+    const auto now = std::chrono::steady_clock::now();
+    if (std::chrono::duration<double>(now - last_print).count() >= config_.progress_seconds || done_steps == config_.steps) {
+      last_print = now;
+      const double rate = done_steps / elapsed();
+      log << "[gcp_train] step " << done_steps << "/" << config_.steps << " (" << std::fixed << std::setprecision(1)
+          << 100.0 * done_steps / config_.steps << "%) | " << std::setprecision(0) << rate << " steps/s | ETA "
+          << duration((config_.steps - done_steps) / rate) << " | success " << std::setprecision(2) << last_success
+          << std::defaultfloat << std::endl;
+    }
+  }
+  if (config_.steps % config_.eval_every != 0) do_eval(config_.steps);
+}
+
+}  // namespace gcp::core

@@ -1,0 +1,80 @@
+#include "gcp_core/agent/goal_tracker.h"
+#include "gcp_core/agent/xgc.h"
+
+#include <stdexcept>
+
+namespace gcp::core {
+
+float xgcReward(const Env& env, const Eigen::Ref<const Matrix>& path, const Eigen::Ref<const Vector>& next_obs,
+                const Eigen::Ref<const Vector>& bg) {
+  float r = env.reached(path, bg) ? 1.f : 0.f;
+  if (env.failed(next_obs)) r += env.failureReward();
+  return r;
+}
+
+bool xgcTerminal(const Env& env, const Eigen::Ref<const Matrix>& path, const Eigen::Ref<const Vector>& next_obs,
+                 const Eigen::Ref<const Vector>& fg) {
+  return env.failed(next_obs) || (env.goalsTerminal() && env.reached(path, fg));
+}
+
+InputBuilder::InputBuilder(const Env& env, bool two_goals)
+    : two_(two_goals),
+      obs_dim_(env.obsDim()),
+      goal_dim_(env.goalDim()),
+      dim_(env.obsDim() + (two_goals ? 4 : 2) * env.goalDim()),
+      oo_(env.obsOffset()),
+      os_(env.obsScale()),
+      go_(env.goalOffset()),
+      gs_(env.goalScale()) {}
+
+void InputBuilder::build(const Eigen::Ref<const Vector>& obs, const Eigen::Ref<const Vector>& ag,
+                         const Eigen::Ref<const Vector>& bg, const Eigen::Ref<const Vector>& fg, Eigen::Ref<Vector> out) const {
+  const int g = goal_dim_;
+  out.head(obs_dim_) = (obs - oo_).cwiseQuotient(os_);
+  out.segment(obs_dim_, g) = (bg - go_).cwiseQuotient(gs_);
+  if (two_) {
+    out.segment(obs_dim_ + g, g) = (fg - go_).cwiseQuotient(gs_);
+    out.segment(obs_dim_ + 2 * g, g) = (bg - ag).cwiseQuotient(gs_);
+    out.segment(obs_dim_ + 3 * g, g) = (fg - ag).cwiseQuotient(gs_);
+  } else {
+    out.segment(obs_dim_ + g, g) = (bg - ag).cwiseQuotient(gs_);
+  }
+}
+
+Vector InputBuilder::build(const Vector& obs, const Vector& ag, const Vector& bg, const Vector& fg) const {
+  Vector v(dim_);
+  build(obs, ag, bg, fg, v);
+  return v;
+}
+
+void GoalTracker::replan(const Vector& from) {
+  const PlanResult p = planner_.plan(from, env_goal_);
+  if (!p.ok) throw std::runtime_error("planner: " + p.message);
+  plan_ = p.goals;
+  bg_ = plan_.col(0);
+}
+
+void GoalTracker::reset(const Vector& achieved, const Vector& env_goal) {
+  env_goal_ = env_goal;
+  switches_ = 0;
+  replan(achieved);
+}
+
+bool GoalTracker::update(const Env& env, const StepResult& step) {
+  if (!env.reached(step.achieved_path, bg_)) return false;
+  last_.previous_bg = bg_;
+  replan(step.achieved_path.col(step.achieved_path.cols() - 1));
+  last_.new_bg = bg_;
+  last_.fg = fg();
+  last_.plan_left = static_cast<int>(plan_.cols());
+  ++switches_;
+  return true;
+}
+
+Vector GoalTracker::fg() const {
+  if (spec_.kind != AgentSpec::Kind::Gcp || spec_.n == 0) return env_goal_;
+  const Eigen::Index k = std::min<Eigen::Index>(spec_.n, plan_.cols()) - 1;
+  return plan_.col(k);
+}
+
+}  // namespace gcp::core
