@@ -45,7 +45,7 @@ if(CATKIN_ENABLE_TESTING)
     test/test_config.cpp
     test/test_training.cpp
   )
-  target_link_libraries(gcp_core_tests gcp_core)
+  target_link_libraries(gcp_core_tests gcp_core gtest_main)
 endif()
 
 install(TARGETS gcp_core ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION} LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})

@@ -133,5 +133,6 @@ Vector DubinsHallway::obsOffset() const { return (Vector(4) << map_.width() / 2,
 Vector DubinsHallway::obsScale() const { return (Vector(4) << map_.width() / 2, map_.height() / 2, 1, 1).finished(); }
 Vector DubinsHallway::goalOffset() const { return obsOffset().head(2); }
 Vector DubinsHallway::goalScale() const { return obsScale().head(2); }
+Vector DubinsHallway::goalDeltaScale() const { return Vector::Constant(2, static_cast<float>(map_.cellSize())); }
 
 }  // namespace gcp::core

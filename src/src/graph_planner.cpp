@@ -115,12 +115,15 @@ PlanResult GraphPlanner::plan(const Eigen::Ref<const Vector>& from, const Eigen:
     if (map_.segmentFree(from[0], from[1], nodes_(0, i), nodes_(1, i))) ds[i] = (nodes_.col(i) - from).norm();
     if (map_.segmentFree(goal[0], goal[1], nodes_(0, i), nodes_(1, i))) dg[i] = (nodes_.col(i) - goal).norm();
   }
+  // Connections to the graph cost a little more than graph edges, so that among routes of equal length
+  // the one through the expert's waypoints wins (a straight hallway keeps its junction waypoints).
+  constexpr double kConnectionCost = 1.05;
   double best = kInf;
   int bi = -1, bj = -1;
   for (int i = 0; i < n; ++i) {
     if (ds[i] == kInf) continue;
     for (int j = 0; j < n; ++j) {
-      const double c = ds[i] + dist_[i * n + j] + dg[j];
+      const double c = kConnectionCost * (ds[i] + dg[j]) + dist_[i * n + j];
       if (c < best - 1e-9) {
         best = c;
         bi = i;

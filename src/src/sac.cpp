@@ -101,9 +101,31 @@ Matrix Sac::actorOutputGrad(const Matrix& input, const Sample& s, float* loss) {
   return dout;
 }
 
+float Sac::criticLoss(int i, const Matrix& x, const Eigen::RowVectorXf& y, bool grad, float* q_mean) {
+  const Eigen::RowVectorXf diff = critics_[i].forward(x) - y;
+  const auto n = static_cast<float>(x.cols());
+  if (q_mean != nullptr) *q_mean = (diff + y).mean();
+  if (grad) {
+    critics_[i].zeroGrad();
+    critics_[i].backward(Matrix((2.0f / n) * diff), nullptr);
+  }
+  return diff.squaredNorm() / n;
+}
+
+float Sac::actorLoss(const Matrix& input, const Matrix& eps, bool grad, Vector* log_prob) {
+  const Sample s = sampleWithNoise(input, eps);
+  float loss = 0;
+  const Matrix dout = actorOutputGrad(input, s, &loss);
+  if (grad) {
+    actor_.zeroGrad();
+    actor_.backward(dout, nullptr);  // the actor's cache still holds the forward pass of `s`
+  }
+  if (log_prob != nullptr) *log_prob = s.log_prob;
+  return loss;
+}
+
 SacStats Sac::update(const SacBatch& b, Rng& rng) {
   SacStats st;
-  const auto n = static_cast<float>(b.input.cols());
   const float alpha = this->alpha();
 
   // Critic target: r + gamma (1 - term) (min Q_targ(s', a') - alpha log pi(a'|s')).
@@ -116,26 +138,20 @@ SacStats Sac::update(const SacBatch& b, Rng& rng) {
 
   const Matrix x = criticInput(b.input, b.action);
   for (int i = 0; i < 2; ++i) {
-    const Eigen::RowVectorXf qi = critics_[i].forward(x);
-    const Eigen::RowVectorXf diff = qi - y;
-    st.critic_loss += diff.squaredNorm() / n;
-    if (i == 0) st.q_mean = qi.mean();
-    critics_[i].zeroGrad();
-    critics_[i].backward(Matrix((2.0f / n) * diff), nullptr);
+    st.critic_loss += criticLoss(i, x, y, true, i == 0 ? &st.q_mean : nullptr);
     critic_opt_[i].step(critics_[i]);
   }
 
   // Actor: minimise mean(alpha log pi - min Q) through the reparameterised sample.
-  const Sample cur = sampleWithNoise(b.input, noise(b.input.cols(), rng));
-  const Matrix dout = actorOutputGrad(b.input, cur, &st.actor_loss);
-  actor_.zeroGrad();
-  actor_.backward(dout, nullptr);  // the actor's cache still holds the forward pass of `cur`
+  const Matrix eps = noise(b.input.cols(), rng);
+  Vector log_prob;
+  st.actor_loss = actorLoss(b.input, eps, true, &log_prob);
   actor_opt_.step(actor_);
 
   // Temperature: d/dlog_alpha of -alpha (log pi + target_entropy).
-  st.entropy = -cur.log_prob.mean();
+  st.entropy = -log_prob.mean();
   if (config_.auto_alpha) {
-    const float grad = -alpha * (cur.log_prob.array() + target_entropy_).mean();
+    const float grad = -alpha * (log_prob.array() + target_entropy_).mean();
     log_alpha_ = alpha_opt_.step(log_alpha_, grad);
   }
   st.alpha = this->alpha();

@@ -25,7 +25,8 @@ InputBuilder::InputBuilder(const Env& env, bool two_goals)
       oo_(env.obsOffset()),
       os_(env.obsScale()),
       go_(env.goalOffset()),
-      gs_(env.goalScale()) {}
+      gs_(env.goalScale()),
+      ds_(env.goalDeltaScale()) {}
 
 void InputBuilder::build(const Eigen::Ref<const Vector>& obs, const Eigen::Ref<const Vector>& ag,
                          const Eigen::Ref<const Vector>& bg, const Eigen::Ref<const Vector>& fg, Eigen::Ref<Vector> out) const {
@@ -34,10 +35,10 @@ void InputBuilder::build(const Eigen::Ref<const Vector>& obs, const Eigen::Ref<c
   out.segment(obs_dim_, g) = (bg - go_).cwiseQuotient(gs_);
   if (two_) {
     out.segment(obs_dim_ + g, g) = (fg - go_).cwiseQuotient(gs_);
-    out.segment(obs_dim_ + 2 * g, g) = (bg - ag).cwiseQuotient(gs_);
-    out.segment(obs_dim_ + 3 * g, g) = (fg - ag).cwiseQuotient(gs_);
+    out.segment(obs_dim_ + 2 * g, g) = (bg - ag).cwiseQuotient(ds_);
+    out.segment(obs_dim_ + 3 * g, g) = (fg - ag).cwiseQuotient(ds_);
   } else {
-    out.segment(obs_dim_ + g, g) = (bg - ag).cwiseQuotient(gs_);
+    out.segment(obs_dim_ + g, g) = (bg - ag).cwiseQuotient(ds_);
   }
 }
 

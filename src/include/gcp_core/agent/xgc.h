@@ -13,7 +13,8 @@ bool xgcTerminal(const Env& env, const Eigen::Ref<const Matrix>& path, const Eig
                  const Eigen::Ref<const Vector>& fg);
 
 /// Builds network inputs from (observation, achieved goal, goals): normalised observation, normalised goals,
-/// and each goal relative to the achieved goal. Two goals for GCP agents, one otherwise.
+/// and each goal relative to the achieved goal (on the environment's delta scale). Two goals for GCP
+/// agents, one otherwise.
 class InputBuilder {
  public:
   InputBuilder(const Env& env, bool two_goals);
@@ -26,7 +27,7 @@ class InputBuilder {
  private:
   bool two_;
   int obs_dim_, goal_dim_, dim_;
-  Vector oo_, os_, go_, gs_;
+  Vector oo_, os_, go_, gs_, ds_;
 };
 
 }  // namespace gcp::core

@@ -36,6 +36,8 @@ class DubinsHallway : public Env {
   Vector obsScale() const override;
   Vector goalOffset() const override;
   Vector goalScale() const override;
+  /// One cell: the goal radius must stay visible to the networks next to the map's extent.
+  Vector goalDeltaScale() const override;
 
   const GridMap& map() const { return map_; }
   bool stuck() const { return stuck_; }

@@ -66,6 +66,8 @@ class Env {
   virtual Vector obsScale() const = 0;
   virtual Vector goalOffset() const = 0;
   virtual Vector goalScale() const = 0;
+  /// Scale of goal differences (goal - achieved goal) in the network input; the goal scale by default.
+  virtual Vector goalDeltaScale() const { return goalScale(); }
 };
 
 }  // namespace gcp::core

@@ -38,6 +38,8 @@ class Sac {
   const SacConfig& config() const { return config_; }
   Mlp& actor() { return actor_; }
   Mlp& critic(int i) { return critics_[i]; }
+  /// Critic input [policy input; action].
+  Matrix criticInput(const Matrix& input, const Matrix& action) const;
 
   void save(std::ostream& os) const;
   void load(std::istream& is);
@@ -51,9 +53,12 @@ class Sac {
   Sample sampleWithNoise(const Matrix& input, const Matrix& eps);
   /// Gradient of the actor loss mean(alpha * logp - min Q) w.r.t. the actor's output, for a sample.
   Matrix actorOutputGrad(const Matrix& input, const Sample& s, float* loss);
+  /// Actor loss for fixed noise; with grad, the actor's parameter gradients are set to its gradient.
+  float actorLoss(const Matrix& input, const Matrix& eps, bool grad, Vector* log_prob = nullptr);
+  /// Critic i's loss mean((Q_i(x) - y)^2) on critic inputs x; with grad, its parameter gradients are set.
+  float criticLoss(int i, const Matrix& x, const Eigen::RowVectorXf& y, bool grad, float* q_mean = nullptr);
 
  private:
-  Matrix criticInput(const Matrix& input, const Matrix& action) const;
   Matrix noise(Eigen::Index cols, Rng& rng) const;
 
   int input_dim_, action_dim_;

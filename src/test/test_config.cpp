@@ -1,0 +1,71 @@
+// Run configuration: environment defaults, overrides, unknown keys and names refused with a message,
+// and config.yaml round-trips.
+#include <gtest/gtest.h>
+
+#include "gcp_core/env/registry.h"
+#include "gcp_core/train/train_config.h"
+
+using namespace gcp::core;
+
+namespace {
+std::string messageOf(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const UsageError& e) {
+    return e.what();
+  }
+  return "";
+}
+}  // namespace
+
+TEST(TrainConfig, TakesThePaperDefaultsFromTheEnvironment) {
+  const TrainConfig c = TrainConfig::resolve("dubins_hallway", "gcp2", YAML::Node(YAML::NodeType::Map));
+  EXPECT_EQ(c.sac.hidden, (std::vector<int>{256, 256}));
+  EXPECT_FLOAT_EQ(c.sac.gamma, 0.98f);
+  EXPECT_FLOAT_EQ(c.sac.actor_lr, 3e-4f);
+  EXPECT_FLOAT_EQ(c.sac.alpha_lr, 5e-3f);
+  EXPECT_EQ(c.sac.batch_size, 256);
+  EXPECT_EQ(c.random_steps, 5000);
+  EXPECT_EQ(c.eval_every, 5000);
+  EXPECT_FLOAT_EQ(c.her.relabel_prob, 0.8f);
+  EXPECT_EQ(c.her.mode(), "both");
+}
+
+TEST(TrainConfig, OverridesAndRoundTrip) {
+  YAML::Node over;
+  over["seed"] = 7;
+  over["steps"] = 1234;
+  over["sac"]["hidden"] = std::vector<int>{32};
+  over["her"]["mode"] = "fg_only";
+  const TrainConfig c = TrainConfig::resolve("dubins_hallway", "gcp_final", over);
+  EXPECT_EQ(c.seed, 7u);
+  EXPECT_EQ(c.steps, 1234);
+  EXPECT_EQ(c.sac.hidden, (std::vector<int>{32}));
+  EXPECT_FLOAT_EQ(c.sac.gamma, 0.98f);  // untouched keys keep the environment's value
+  EXPECT_FALSE(c.her.relabel_bg);
+  const TrainConfig back = TrainConfig::fromYaml(YAML::Load(YAML::Dump(c.toYaml())));
+  EXPECT_EQ(YAML::Dump(back.toYaml()), YAML::Dump(c.toYaml()));
+}
+
+TEST(TrainConfig, RefusesBadInputWithAMessage) {
+  EXPECT_NE(messageOf([] { TrainConfig::resolve("maze9", "gcp2", YAML::Node()); }).find("unknown environment 'maze9'; available: dubins_hallway"),
+            std::string::npos);
+  EXPECT_NE(messageOf([] { TrainConfig::resolve("dubins_hallway", "dqn", YAML::Node()); }).find("unknown agent 'dqn'"), std::string::npos);
+  YAML::Node typo;
+  typo["sac"]["gama"] = 0.9;
+  EXPECT_EQ(messageOf([&] { TrainConfig::resolve("dubins_hallway", "gcp2", typo); }), "unknown key config.sac.gama");
+  YAML::Node bad;
+  bad["sac"]["gamma"] = 1.5;
+  EXPECT_EQ(messageOf([&] { TrainConfig::resolve("dubins_hallway", "gcp2", bad); }), "sac.gamma must be in (0, 1)");
+  YAML::Node type;
+  type["steps"] = "many";
+  EXPECT_EQ(messageOf([&] { TrainConfig::resolve("dubins_hallway", "gcp2", type); }), "config.steps has the wrong type");
+  YAML::Node her;
+  her["her"]["mode"] = "half";
+  EXPECT_NE(messageOf([&] { TrainConfig::resolve("dubins_hallway", "gcp2", her); }).find("unknown her mode 'half'"), std::string::npos);
+}
+
+TEST(EnvRegistry, ListsTheShippedEnvironments) {
+  const auto names = environmentNames();
+  EXPECT_NE(std::find(names.begin(), names.end(), "dubins_hallway"), names.end());
+}

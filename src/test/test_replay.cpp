@@ -1,0 +1,169 @@
+// Two-goal HER at sample time (Alg. 2): relabelled goals are achieved goals of future states with
+// k1 <= k2, bg' is recomputed with the planner in one batched call, reward and terminal are recomputed
+// for the goals actually used, and the ablation switches relabel only what they name.
+#include <gtest/gtest.h>
+
+#include "gcp_core/agent/goal_tracker.h"
+#include "gcp_core/env/dubins_hallway.h"
+#include "gcp_core/env/registry.h"
+#include "gcp_core/replay/episode_buffer.h"
+
+using namespace gcp::core;
+
+namespace {
+/// Planner wrapper that counts batched calls and queries.
+class CountingPlanner : public Planner {
+ public:
+  explicit CountingPlanner(const Planner& p) : inner_(p) {}
+  int goalDim() const override { return inner_.goalDim(); }
+  PlanResult plan(const Eigen::Ref<const Vector>& a, const Eigen::Ref<const Vector>& b) const override { return inner_.plan(a, b); }
+  Matrix firstGoals(const Matrix& from, const Matrix& finals) const override {
+    ++calls;
+    queries += static_cast<int>(from.cols());
+    return Planner::firstGoals(from, finals);
+  }
+  mutable int calls = 0, queries = 0;
+
+ private:
+  const Planner& inner_;
+};
+
+struct Fixture {
+  YAML::Node cfg = loadEnvConfig("dubins_hallway");
+  DubinsHallway env{cfg};
+  std::unique_ptr<Planner> inner = makePlanner(cfg, env);
+  CountingPlanner planner{*inner};
+
+  /// A straight drive down the hallway from the evaluation start towards (10.5, 3.5), acting as gcp2.
+  Episode drive(const char* agent, int steps) {
+    env.resetTo((Vector(3) << 1.5f, 3.5f, 0.f).finished(), (Vector(2) << 10.5f, 3.5f).finished());
+    GoalTracker t(planner, AgentSpec::parse(agent));
+    t.reset(env.achievedGoal(), env.envGoal());
+    EpisodeWriter w;
+    w.begin(env.observation(), env.achievedGoal(), env.envGoal());
+    for (int i = 0; i < steps; ++i) {
+      const Vector bg = t.storedBg(), fg = AgentSpec::parse(agent).twoGoals() ? t.fg() : bg;
+      const StepResult r = env.step(Vector::Zero(1));
+      w.add(Vector::Zero(1), bg, fg, r, env.achievedGoal());
+      if (r.terminal) break;
+      t.update(env, r);
+    }
+    return w.finish();
+  }
+};
+
+/// Index k of the state whose achieved goal equals g, or -1.
+int stateIndex(const Episode& ep, const Vector& g) {
+  for (int k = 0; k <= ep.length(); ++k)
+    if ((ep.ag.col(k) - g).norm() < 1e-6) return k;
+  return -1;
+}
+}  // namespace
+
+TEST(TwoGoalHer, RelabelsWithOrderedFutureAchievedGoals) {
+  Fixture f;
+  EpisodeBuffer buf(1000, f.env, f.planner, AgentSpec::parse("gcp2"), HerConfig::parse("both", 1.0f));
+  buf.add(f.drive("gcp2", 20));
+  InputBuilder in(f.env, true);
+  Rng rng(3);
+  SampledGoals g;
+  buf.sample(256, in, rng, &g);
+  const Episode& ep = buf.episode(0);
+  for (int i = 0; i < 256; ++i) {
+    ASSERT_TRUE(g.relabelled[i]);
+    const int k1 = stateIndex(ep, g.bg.col(i)), k2 = stateIndex(ep, g.fg.col(i));
+    ASSERT_GE(k1, 0);
+    ASSERT_GE(k2, 0);
+    EXPECT_GT(k1, g.step[i]);
+    EXPECT_LE(k1, k2);
+    EXPECT_LE(k2, ep.length());
+  }
+}
+
+TEST(TwoGoalHer, RecomputesRewardTerminalAndNextBgWithOneBatchedPlannerCall) {
+  Fixture f;
+  EpisodeBuffer buf(1000, f.env, f.planner, AgentSpec::parse("gcp2"), HerConfig::parse("both", 0.8f));
+  buf.add(f.drive("gcp2", 20));
+  InputBuilder in(f.env, true);
+  Rng rng(4);
+  SampledGoals g;
+  f.planner.calls = f.planner.queries = 0;
+  const SacBatch b = buf.sample(256, in, rng, &g);
+  const Episode& ep = buf.episode(0);
+  int reached = 0, relabelled = 0;
+  for (int i = 0; i < 256; ++i) {
+    const auto path = ep.path(g.step[i]);
+    const bool hit_bg = f.env.reached(path, g.bg.col(i)), hit_fg = f.env.reached(path, g.fg.col(i));
+    EXPECT_EQ(b.reward[i], hit_bg ? 1.f : 0.f);
+    EXPECT_EQ(b.terminal[i], hit_fg ? 1.f : 0.f);  // T(fg) for the conditioning fg, not the env's own end
+    if (hit_bg && !hit_fg) {
+      ++reached;
+      const PlanResult p = f.inner->plan(ep.ag.col(g.step[i] + 1), g.fg.col(i));  // eq. 5
+      EXPECT_LT((g.next_bg.col(i) - p.goals.col(0)).norm(), 1e-6);
+    } else {
+      EXPECT_EQ((g.next_bg.col(i) - g.bg.col(i)).norm(), 0.f);
+    }
+    relabelled += g.relabelled[i];
+  }
+  EXPECT_GT(reached, 10);
+  EXPECT_EQ(f.planner.calls, 1);
+  EXPECT_EQ(f.planner.queries, reached);
+  EXPECT_NEAR(relabelled / 256.0, 0.8, 0.08);
+  // the next input carries bg': its goal block differs from the input's exactly where bg switched
+  for (int i = 0; i < 256; ++i) {
+    const bool switched = (g.next_bg.col(i) - g.bg.col(i)).norm() > 0;
+    EXPECT_EQ((b.next_input.block(4, i, 2, 1) - b.input.block(4, i, 2, 1)).norm() > 0, switched);
+  }
+}
+
+TEST(TwoGoalHer, AblationsRelabelOnlyWhatTheyName) {
+  Fixture f;
+  InputBuilder in(f.env, true);
+  for (const char* mode : {"bg_only", "fg_only", "none"}) {
+    EpisodeBuffer buf(1000, f.env, f.planner, AgentSpec::parse("gcp2"), HerConfig::parse(mode, 1.0f));
+    buf.add(f.drive("gcp2", 20));
+    Rng rng(5);
+    SampledGoals g;
+    buf.sample(128, in, rng, &g);
+    const Episode& ep = buf.episode(0);
+    int bg_changed = 0, fg_changed = 0;
+    for (int i = 0; i < 128; ++i) {
+      bg_changed += (g.bg.col(i) - ep.bg.col(g.step[i])).norm() > 1e-6;
+      fg_changed += (g.fg.col(i) - ep.fg.col(g.step[i])).norm() > 1e-6;
+    }
+    const std::string m = mode;
+    EXPECT_EQ(bg_changed > 0, m == "bg_only") << mode;
+    EXPECT_EQ(fg_changed > 0, m == "fg_only") << mode;
+  }
+}
+
+TEST(SingleGoalHer, MyopicAgentLearnsTheStandardGcMdp) {
+  Fixture f;
+  EpisodeBuffer buf(1000, f.env, f.planner, AgentSpec::parse("sac_her_seq"), HerConfig::parse("both", 0.8f));
+  buf.add(f.drive("sac_her_seq", 20));
+  InputBuilder in(f.env, false);
+  Rng rng(6);
+  SampledGoals g;
+  f.planner.calls = 0;
+  const SacBatch b = buf.sample(256, in, rng, &g);
+  const Episode& ep = buf.episode(0);
+  for (int i = 0; i < 256; ++i) {
+    const bool hit = f.env.reached(ep.path(g.step[i]), g.bg.col(i));
+    EXPECT_EQ(b.reward[i], hit ? 1.f : 0.f);
+    EXPECT_EQ(b.terminal[i], hit ? 1.f : 0.f);  // reaching its goal is terminal in its loss
+    EXPECT_EQ((g.next_bg.col(i) - g.bg.col(i)).norm(), 0.f);  // the goal is fixed
+  }
+  EXPECT_EQ(f.planner.calls, 0);
+  EXPECT_EQ(b.input.rows(), 8);
+}
+
+TEST(EpisodeBufferTest, DropsOldestEpisodesBeyondCapacity) {
+  Fixture f;
+  EpisodeBuffer buf(50, f.env, f.planner, AgentSpec::parse("gcp2"), HerConfig{});
+  for (int i = 0; i < 4; ++i) buf.add(f.drive("gcp2", 20));
+  EXPECT_EQ(buf.transitions(), 40);
+  EXPECT_EQ(buf.episodes(), 2u);
+  InputBuilder in(f.env, true);
+  Rng rng(7);
+  EXPECT_NO_THROW(buf.sample(64, in, rng));
+}

@@ -1,0 +1,80 @@
+// Whole training runs at a CI budget: a fixed seed gives byte-identical eval.csv, the run folder is
+// complete, and its checkpoint evaluates to the figure the run logged.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "gcp_core/train/trainer.h"
+
+using namespace gcp::core;
+namespace fs = std::filesystem;
+
+namespace {
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+TrainConfig tiny(const char* agent, std::uint64_t seed) {
+  YAML::Node over;
+  over["seed"] = seed;
+  over["steps"] = 1500;
+  over["random_steps"] = 500;
+  over["eval_every"] = 500;
+  over["sac"]["hidden"] = std::vector<int>{32, 32};
+  over["sac"]["batch_size"] = 32;
+  return TrainConfig::resolve("dubins_hallway", agent, over);
+}
+
+fs::path tmpdir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("gcp_test_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  return d;
+}
+}  // namespace
+
+TEST(Training, SameSeedGivesByteIdenticalEvalCsv) {
+  for (const char* agent : {"gcp2", "sac_her_seq"}) {
+    const fs::path a = tmpdir(std::string("a_") + agent), b = tmpdir(std::string("b_") + agent), c = tmpdir(std::string("c_") + agent);
+    std::ostringstream log;
+    Trainer(tiny(agent, 3)).run(a.string(), log);
+    Trainer(tiny(agent, 3)).run(b.string(), log);
+    Trainer(tiny(agent, 4)).run(c.string(), log);
+    const std::string ea = slurp(a / "eval.csv");
+    EXPECT_EQ(ea.rfind("step,success_rate,mean_time_to_goal,mean_return", 0), 0u);
+    EXPECT_EQ(std::count(ea.begin(), ea.end(), '\n'), 5);  // header + steps 0, 500, 1000, 1500
+    EXPECT_EQ(ea, slurp(b / "eval.csv")) << agent;
+    EXPECT_EQ(slurp(a / "config.yaml"), slurp(b / "config.yaml"));
+    // train.csv agrees except for the wall-clock column
+    auto strip = [](std::string s) {
+      std::stringstream in(s), out;
+      for (std::string line; std::getline(in, line);) out << line.substr(0, line.rfind(',')) << "\n";
+      return out.str();
+    };
+    EXPECT_EQ(strip(slurp(a / "train.csv")), strip(slurp(b / "train.csv")));
+    EXPECT_NE(strip(slurp(a / "train.csv")), strip(slurp(c / "train.csv")));  // the seed matters
+    for (const auto& d : {a, b, c}) fs::remove_all(d);
+  }
+}
+
+TEST(Training, CheckpointReproducesTheLastEvaluation) {
+  const fs::path d = tmpdir("ckpt");
+  std::ostringstream log;
+  Trainer t(tiny("gcp2", 5));
+  t.run(d.string(), log);
+  EXPECT_NE(log.str().find("[gcp_train] step 1500/1500"), std::string::npos);
+  for (const char* f : {"config.yaml", "train.csv", "eval.csv", "checkpoint.bin"}) EXPECT_TRUE(fs::exists(d / f)) << f;
+  Trainer fresh(TrainConfig::fromYaml(YAML::LoadFile((d / "config.yaml").string())));
+  EXPECT_EQ(loadCheckpoint((d / "checkpoint.bin").string(), fresh.sac()), 1500);
+  const EvalSummary s = fresh.evaluateNow();
+  const std::string eval = slurp(d / "eval.csv");
+  const std::string last = eval.substr(eval.rfind("1500,"));
+  std::ostringstream expect;
+  expect << "1500," << s.success_rate << ",";
+  EXPECT_EQ(last.rfind(expect.str(), 0), 0u) << last;
+  fs::remove_all(d);
+}

@@ -1,0 +1,89 @@
+// xGC-MDP acting rules: plan updates only when bg is reached (eq. 3), bg / fg per agent, reward and
+// learning terminal for the conditioning goals.
+#include <gtest/gtest.h>
+
+#include "gcp_core/agent/goal_tracker.h"
+#include "gcp_core/agent/xgc.h"
+#include "gcp_core/env/dubins_hallway.h"
+#include "gcp_core/env/registry.h"
+
+using namespace gcp::core;
+
+namespace {
+struct Fixture {
+  YAML::Node cfg = loadEnvConfig("dubins_hallway");
+  DubinsHallway env{cfg};
+  std::unique_ptr<Planner> planner = makePlanner(cfg, env);
+};
+Vector p2(float x, float y) { return (Vector(2) << x, y).finished(); }
+StepResult stepAt(const Vector& end) {
+  StepResult r;
+  r.achieved_path = end;
+  r.obs = Vector::Zero(4);
+  return r;
+}
+}  // namespace
+
+TEST(GoalTracker, ReplansOnlyWhenTheFirstGoalIsReached) {
+  Fixture f;
+  GoalTracker t(*f.planner, AgentSpec::parse("gcp2"));
+  t.reset(p2(1.5f, 3.5f), p2(7.5f, 5.2f));  // plan (3.5,3.5) (5.5,3.5) (7.5,3.5) (7.5,5.2)
+  ASSERT_EQ(t.plan().cols(), 4);
+  EXPECT_LT((t.bg() - p2(3.5f, 3.5f)).norm(), 1e-6);
+  EXPECT_LT((t.fg() - p2(5.5f, 3.5f)).norm(), 1e-6);
+  // a step that ends elsewhere (even where a fresh plan would differ) keeps the plan: eq. 3
+  EXPECT_FALSE(t.update(f.env, stepAt(p2(2.6f, 3.3f))));
+  EXPECT_EQ(t.plan().cols(), 4);
+  EXPECT_EQ(t.switches(), 0);
+  // 0.09 from bg: switch, replanned from the reached position
+  EXPECT_TRUE(t.update(f.env, stepAt(p2(3.41f, 3.5f))));
+  EXPECT_EQ(t.switches(), 1);
+  EXPECT_LT((t.bg() - p2(5.5f, 3.5f)).norm(), 1e-6);
+  EXPECT_LT((t.fg() - p2(7.5f, 3.5f)).norm(), 1e-6);
+  EXPECT_LT((t.lastSwitch().previous_bg - p2(3.5f, 3.5f)).norm(), 1e-6);
+  EXPECT_EQ(t.lastSwitch().plan_left, 3);
+}
+
+TEST(GoalTracker, ConditioningGoalsPerAgent) {
+  Fixture f;
+  const Vector start = p2(1.5f, 3.5f), goal = p2(7.5f, 5.2f);
+  auto tracker = [&](const char* name) {
+    GoalTracker t(*f.planner, AgentSpec::parse(name));
+    t.reset(start, goal);
+    return t;
+  };
+  EXPECT_LT((tracker("gcp3").fg() - p2(7.5f, 3.5f)).norm(), 1e-6);
+  EXPECT_LT((tracker("gcp4").fg() - goal).norm(), 1e-6);
+  EXPECT_LT((tracker("gcp9").fg() - goal).norm(), 1e-6);  // min(N, len)
+  EXPECT_LT((tracker("gcp_final").fg() - goal).norm(), 1e-6);
+  EXPECT_LT((tracker("sac_her").goal() - goal).norm(), 1e-6);
+  EXPECT_LT((tracker("sac_her_seq").goal() - p2(3.5f, 3.5f)).norm(), 1e-6);
+  EXPECT_LT((tracker("sac_her_seq").storedBg() - p2(3.5f, 3.5f)).norm(), 1e-6);
+  EXPECT_LT((tracker("sac_her").storedBg() - goal).norm(), 1e-6);
+}
+
+TEST(XgcRules, RewardForBgAndTerminalOnlyForTheConditioningFg) {
+  Fixture f;
+  Matrix path(2, 2);
+  path << 3.0f, 3.45f, 3.5f, 3.5f;  // second sub-step within 0.05 of (3.5, 3.5)
+  const Vector obs = Vector::Zero(4);
+  EXPECT_EQ(xgcReward(f.env, path, obs, p2(3.5f, 3.5f)), 1.0f);
+  EXPECT_EQ(xgcReward(f.env, path, obs, p2(5.5f, 3.5f)), 0.0f);
+  EXPECT_TRUE(xgcTerminal(f.env, path, obs, p2(3.5f, 3.5f)));
+  EXPECT_FALSE(xgcTerminal(f.env, path, obs, p2(5.5f, 3.5f)));  // bg reached, fg elsewhere: not terminal
+}
+
+TEST(AgentSpec, ParsesNamesAndRefusesOthers) {
+  EXPECT_EQ(AgentSpec::parse("gcp2").n, 2);
+  EXPECT_EQ(AgentSpec::parse("gcp12").n, 12);
+  EXPECT_EQ(AgentSpec::parse("gcp_final").n, 0);
+  EXPECT_TRUE(AgentSpec::parse("gcp_final").twoGoals());
+  EXPECT_FALSE(AgentSpec::parse("sac_her").twoGoals());
+  EXPECT_EQ(AgentSpec::parse("sac_her_seq").kind, AgentSpec::Kind::SacHerSeq);
+  for (const char* bad : {"gcp", "gcp1", "gcp0", "gcp02", "gcpx", "sac", "GCP2", ""}) EXPECT_THROW(AgentSpec::parse(bad), UsageError) << bad;
+  try {
+    AgentSpec::parse("ppo");
+  } catch (const UsageError& e) {
+    EXPECT_NE(std::string(e.what()).find("expected sac_her, sac_her_seq, gcp_final or gcp<N>"), std::string::npos);
+  }
+}
