@@ -1,6 +1,8 @@
 // Finite-difference checks of the hand-written backward passes (per layer type and for the SAC losses).
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+
 #include <cmath>
 #include <functional>
 
@@ -27,6 +29,7 @@ bool disagree(double num, double ana) { return std::abs(num - ana) > 1e-2 * std:
 
 /// Check every weight, bias and input gradient of a network under loss sum(out .* r).
 void checkNetwork(const std::vector<int>& hidden) {
+  std::srand(1);
   Rng rng(3);
   Mlp net(4, hidden, 3, rng);
   Matrix x = Matrix::Random(4, 6);
@@ -54,6 +57,7 @@ TEST(MlpGradient, LinearLayerMatchesFiniteDifferences) { checkNetwork({}); }
 TEST(MlpGradient, ReluLayersMatchFiniteDifferences) { checkNetwork({16, 8}); }
 
 TEST(MlpGradient, BackwardAccumulatesUntilZeroGrad) {
+  std::srand(1);  // Matrix::Random draws from std::rand
   Rng rng(1);
   Mlp net(2, {4}, 1, rng);
   const Matrix x = Matrix::Random(2, 3), d = Matrix::Ones(1, 3);
@@ -69,6 +73,7 @@ TEST(MlpGradient, BackwardAccumulatesUntilZeroGrad) {
 }
 
 TEST(AdamTest, MinimisesAQuadratic) {
+  std::srand(1);  // Matrix::Random draws from std::rand
   Rng rng(2);
   Mlp net(1, {}, 1, rng);
   Adam opt(net, 0.05f);
@@ -83,6 +88,7 @@ TEST(AdamTest, MinimisesAQuadratic) {
 }
 
 TEST(SacGradient, CriticLossMatchesFiniteDifferences) {
+  std::srand(1);  // Matrix::Random draws from std::rand
   Rng rng(5);
   SacConfig cfg;
   cfg.hidden = {8, 8};
@@ -101,6 +107,7 @@ TEST(SacGradient, CriticLossMatchesFiniteDifferences) {
 }
 
 TEST(SacGradient, ActorLossMatchesFiniteDifferences) {
+  std::srand(1);  // Matrix::Random draws from std::rand
   // the full actor loss alpha * log pi(a|s) - min(Q1, Q2)(s, a) through the tanh-squashed reparameterisation
   Rng rng(7);
   SacConfig cfg;
@@ -125,6 +132,7 @@ TEST(SacGradient, ActorLossMatchesFiniteDifferences) {
 }
 
 TEST(SacSample, LogProbIsTheSquashedGaussianDensity) {
+  std::srand(1);  // Matrix::Random draws from std::rand
   // 1-D: log pi(a) = log N(u; mu, sigma) - log(1 - tanh(u)^2 + 1e-6) with u = mu + sigma * eps
   Rng rng(9);
   SacConfig cfg;

@@ -13,6 +13,7 @@ struct Fixture {
   YAML::Node cfg = loadEnvConfig("dubins_hallway");
   DubinsHallway env{cfg};
   std::unique_ptr<Planner> planner = makePlanner(cfg, env);
+  double spacing = cfg["planner"]["goal_spacing"].as<double>();
 };
 Vector p2(float x, float y) { return (Vector(2) << x, y).finished(); }
 
@@ -23,7 +24,8 @@ void expectValid(const GridMap& map, const Vector& from, const Vector& goal, con
   Vector prev = from;
   for (Eigen::Index k = 0; k < p.goals.cols(); ++k) {
     EXPECT_TRUE(map.segmentFree(prev[0], prev[1], p.goals(0, k), p.goals(1, k))) << "segment " << k << " crosses a wall";
-    EXPECT_LE((p.goals.col(k) - prev).norm(), spacing + 1e-4);
+    // the first goal may sit one goal radius further: a resampled point already reached (< 0.1) is dropped
+    EXPECT_LE((p.goals.col(k) - prev).norm(), spacing + (k == 0 ? 0.1 : 0.0) + 1e-4);
     prev = p.goals.col(k);
   }
 }
@@ -36,7 +38,7 @@ TEST(GraphPlanner, EvaluationPlansGoThroughTheJunctions) {
   Matrix expect(2, 4);
   expect << 3.5f, 5.5f, 7.5f, 7.5f, 3.5f, 3.5f, 3.5f, 5.2f;
   EXPECT_LT((p.goals - expect).norm(), 1e-5) << p.goals;
-  for (const auto& c : f.env.evalCases()) expectValid(f.env.map(), c.start.head(2), c.goal, f.planner->plan(c.start.head(2), c.goal), 2.0);
+  for (const auto& c : f.env.evalCases()) expectValid(f.env.map(), c.start.head(2), c.goal, f.planner->plan(c.start.head(2), c.goal), f.spacing);
 }
 
 TEST(GraphPlanner, AnswersForRandomFreeStartsAndGoals) {
@@ -47,7 +49,7 @@ TEST(GraphPlanner, AnswersForRandomFreeStartsAndGoals) {
     const Vector a = p2(static_cast<float>(rng.uniform(0, 12)), static_cast<float>(rng.uniform(0, 7)));
     const Vector b = p2(static_cast<float>(rng.uniform(0, 12)), static_cast<float>(rng.uniform(0, 7)));
     if (!f.env.map().free(a[0], a[1]) || !f.env.map().free(b[0], b[1])) continue;
-    expectValid(f.env.map(), a, b, f.planner->plan(a, b), 2.0);
+    expectValid(f.env.map(), a, b, f.planner->plan(a, b), f.spacing);
     ++n;
   }
 }

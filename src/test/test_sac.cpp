@@ -2,6 +2,8 @@
 // and a checkpoint round trip gives the same policy.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+
 #include <sstream>
 
 #include "gcp_core/sac/sac.h"
@@ -23,6 +25,7 @@ SacBatch banditBatch(Sac& sac, int n, Rng& rng) {
 }  // namespace
 
 TEST(SacLearning, SolvesAContinuousBandit) {
+  std::srand(1);  // Matrix::Random draws from std::rand
   Rng rng(11);
   SacConfig cfg;
   cfg.hidden = {32, 32};
@@ -36,6 +39,7 @@ TEST(SacLearning, SolvesAContinuousBandit) {
 }
 
 TEST(SacLearning, TemperatureMovesTowardsTheTargetEntropy) {
+  std::srand(1);  // Matrix::Random draws from std::rand
   // target entropy -dim(A) = -1: a wide policy (log std in [0, 1]) must cool, a narrow one (log std in
   // [-6, -4]) must heat up
   for (const bool wide : {true, false}) {
@@ -58,6 +62,7 @@ TEST(SacLearning, TemperatureMovesTowardsTheTargetEntropy) {
 }
 
 TEST(SacCheckpoint, RoundTripKeepsThePolicy) {
+  std::srand(1);  // Matrix::Random draws from std::rand
   Rng rng(13);
   SacConfig cfg;
   cfg.hidden = {8};
@@ -80,6 +85,7 @@ TEST(SacCheckpoint, RoundTripKeepsThePolicy) {
 }
 
 TEST(SacCheckpoint, RefusesAMismatchedNetwork) {
+  std::srand(1);  // Matrix::Random draws from std::rand
   Rng rng(14);
   SacConfig small, big;
   small.hidden = {8};

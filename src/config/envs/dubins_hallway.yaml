@@ -1,9 +1,9 @@
-# Dubins Hallway (paper sec. 5.1): a kinematic car in a 1-cell-wide hallway with a cross junction at
-# x = 3.5 and x = 7.5 (a branch up and a branch down at each). The car turns with radius
-# speed / max_turn_rate = 0.8, so its turn diameter (1.6) exceeds the corridor width (1.0): entering a
-# branch needs preparing on the opposite side of the hallway before the junction, and the side depends on
-# the goal after the junction. A car that reaches a junction's centre waypoint heading along the hallway
-# cannot enter either branch (it would need to start its turn 0.2 before the waypoint's centre).
+# Dubins Hallway (paper sec. 5.1): a kinematic car in a 1-cell-wide hallway (x from 0 to 11) with a
+# cross junction at x = 3.5 and x = 7.5 (a branch up and a branch down at each). The car turns with
+# radius speed / max_turn_rate = 0.75, so its turn diameter (1.5) exceeds the corridor width (1.0):
+# entering a branch needs preparing on the opposite side of the hallway before the junction, and the side
+# depends on the goal after the junction. A car that reaches a junction's centre waypoint heading along
+# the hallway cannot enter either branch (it would have to start its turn 0.25 before the centre).
 name: dubins_hallway
 map:
   cell_size: 1.0
@@ -12,13 +12,13 @@ map:
     ############
     ###.###.####
     ###.###.####
-    #..........#
+    ...........#
     ###.###.####
     ###.###.####
     ############
 dynamics:
   speed: 0.25          # distance per step
-  max_turn_rate: 0.3125  # rad per step at action +-1 (turn radius 0.8)
+  max_turn_rate: 0.333333  # rad per step at action +-1 (turn radius 0.75)
   substeps: 5          # integration and goal checks per step
 goal_radius: 0.1
 max_episode_steps: 50
@@ -27,9 +27,9 @@ start_heading: corridor  # training starts face along a corridor axis with >= 1.
 start_heading_jitter: 0.25  # +- rad added to that axis
 planner:
   type: graph
-  goal_spacing: 2.0    # the plan has a goal at least every 2.0 along the route
+  goal_spacing: 3.0    # the plan has a goal at least every 3.0 along the route
   nodes:               # corridor centres: hallway, the two junctions, branch ends
-    - [1.5, 3.5]       # 0 hallway start
+    - [0.5, 3.5]       # 0 hallway start
     - [3.5, 3.5]       # 1 junction A
     - [5.5, 3.5]       # 2 hallway
     - [7.5, 3.5]       # 3 junction B
@@ -41,7 +41,7 @@ planner:
     - [7.5, 1.8]       # 9 branch B down
   edges: [[0, 1], [1, 2], [2, 3], [3, 4], [4, 5], [1, 6], [1, 7], [3, 8], [3, 9]]
 eval:
-  start: [1.5, 3.5, 0.0]   # x y theta: hallway start, facing along it (+x)
+  start: [0.5, 3.5, 0.0]   # x y theta: hallway start, facing along it (+x); 40 steps from the far end
   goals:                   # two up, two down, one straight on
     - [3.5, 5.2]
     - [3.5, 1.8]
