@@ -78,7 +78,7 @@ TEST_F(Tools, TrainWritesTheRunFolder) {
 }
 
 TEST_F(Tools, EvalRunsACaseFileAndPrintsSuccessRateLast) {
-  const Result r = run(eval(writeFile("cases.csv", "start,goal\n1.5 3.5 0,10.5 3.5\n\"1.5 3.5 0\",3.5 5.2\n")));
+  const Result r = run(eval(writeFile("cases.csv", "start,goal\n0.75 1.75 0,5.25 1.75\n\"0.75 1.75 0\",1.75 2.6\n")));
   ASSERT_EQ(r.code, 0) << r.out;
   EXPECT_EQ(lastLine(r.out).rfind("success_rate: ", 0), 0u) << r.out;
   std::ifstream res(dir_ / "run" / "eval_cases" / "results.csv");
@@ -91,10 +91,10 @@ TEST_F(Tools, EvalRunsACaseFileAndPrintsSuccessRateLast) {
 TEST_F(Tools, EvalRefusesBadCaseFilesWithExitCode2) {
   for (const auto& [text, msg] : std::vector<std::pair<std::string, std::string>>{
            {"from,to\n1 2 3,4 5\n", "header must name the columns start and goal"},
-           {"start,goal\n1.5 3.5,10.5 3.5\n", "start has 2 values, dubins_hallway expects 3 (x y theta)"},
-           {"start,goal\n1.5 3.5 0,10.5\n", "goal has 1 values, dubins_hallway expects 2"},
-           {"start,goal\n1.5 3.5 zero,10.5 3.5\n", "'zero' is not a finite number"},
-           {"start,goal\n1.5 3.5 0,2.5 5.5\n", "goal (2.500000, 5.500000) is in a wall"},
+           {"start,goal\n0.75 1.75,5.25 1.75\n", "start has 2 values, dubins_hallway expects 3 (x y theta)"},
+           {"start,goal\n0.75 1.75 0,5.25\n", "goal has 1 values, dubins_hallway expects 2"},
+           {"start,goal\n0.75 1.75 zero,5.25 1.75\n", "'zero' is not a finite number"},
+           {"start,goal\n0.75 1.75 0,1.25 2.75\n", "goal (1.250000, 2.750000) is in a wall"},
            {"start,goal\n", "has no cases"}}) {
     const Result r = run(eval(writeFile("bad.csv", text)));
     EXPECT_EQ(r.code, 2) << text << r.out;

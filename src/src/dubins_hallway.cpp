@@ -56,12 +56,13 @@ double DubinsHallway::sampleHeading(Rng& rng) const {
   if (!align_starts_) return rng.uniform(-M_PI, M_PI);
   // along a corridor axis with free space ahead: a car started across a corridor narrower than its
   // turn diameter can only crash, and would spend its episode stuck
+  const double cell = map_.cellSize();
   double options[4];
   int n = 0;
   for (int k = 0; k < 4; ++k) {
     const double th = k * M_PI / 2;
     bool clear = true;
-    for (double s = 0.05; s <= 1.0 + 1e-9 && clear; s += 0.05) clear = map_.free(x_ + s * std::cos(th), y_ + s * std::sin(th));
+    for (double s = 0.05 * cell; s <= cell + 1e-9 && clear; s += 0.05 * cell) clear = map_.free(x_ + s * std::cos(th), y_ + s * std::sin(th));
     if (clear) options[n++] = th;
   }
   if (n == 0) return rng.uniform(-M_PI, M_PI);

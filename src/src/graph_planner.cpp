@@ -28,7 +28,7 @@ Matrix Planner::firstGoals(const Matrix& from, const Matrix& final_goals) const 
   return out;
 }
 
-Matrix resamplePath(const Matrix& poly, double spacing, double radius) {
+Matrix resamplePath(const Matrix& poly, double spacing) {
   std::vector<Vector> pts;
   for (Eigen::Index i = 1; i < poly.cols(); ++i) {
     const Vector a = poly.col(i - 1), b = poly.col(i);
@@ -38,10 +38,8 @@ Matrix resamplePath(const Matrix& poly, double spacing, double radius) {
     for (int k = 1; k <= parts; ++k) pts.push_back(a + (b - a) * (static_cast<float>(k) / parts));
   }
   if (pts.empty()) pts.push_back(poly.col(poly.cols() - 1));
-  std::size_t first = 0;
-  while (first + 1 < pts.size() && (pts[first] - poly.col(0)).norm() < radius) ++first;
-  Matrix out(poly.rows(), static_cast<Eigen::Index>(pts.size() - first));
-  for (std::size_t i = first; i < pts.size(); ++i) out.col(static_cast<Eigen::Index>(i - first)) = pts[i];
+  Matrix out(poly.rows(), static_cast<Eigen::Index>(pts.size()));
+  for (std::size_t i = 0; i < pts.size(); ++i) out.col(static_cast<Eigen::Index>(i)) = pts[i];
   return out;
 }
 
@@ -142,7 +140,14 @@ PlanResult GraphPlanner::plan(const Eigen::Ref<const Vector>& from, const Eigen:
   poly.col(0) = from;
   for (std::size_t k = 0; k < route.size(); ++k) poly.col(static_cast<Eigen::Index>(k + 1)) = nodes_.col(route[k]);
   poly.col(poly.cols() - 1) = goal;
-  r.goals = resamplePath(poly, spacing_, radius_);
+  const Matrix goals = resamplePath(poly, spacing_);
+  // Drop leading goals already reached, but only where the start sees the goal after them: skipping a
+  // waypoint must not turn a corner into a segment through the wall.
+  Eigen::Index first = 0;
+  while (first + 1 < goals.cols() && (goals.col(first) - from).norm() < radius_ &&
+         map_.segmentFree(from[0], from[1], goals(0, first + 1), goals(1, first + 1)))
+    ++first;
+  r.goals = goals.rightCols(goals.cols() - first);
   r.ok = true;
   return r;
 }

@@ -6,14 +6,12 @@
 #include <deque>
 #include <unordered_set>
 
-#include "gcp_core/env/dubins_hallway.h"
-#include "gcp_core/env/registry.h"
-#include "gcp_core/planner/planner.h"
+#include "dubins_fixture.h"
 
 using namespace gcp::core;
 
 namespace {
-DubinsHallway makeDubins() { return DubinsHallway(loadEnvConfig("dubins_hallway")); }
+using Fixture = test::DubinsFixture;
 Vector v(std::initializer_list<float> x) {
   Vector r(static_cast<Eigen::Index>(x.size()));
   int i = 0;
@@ -60,30 +58,42 @@ bool reachableInOrder(const DubinsHallway& base, const Vector& start, const std:
 }  // namespace
 
 TEST(DubinsHallway, SizesAndConventions) {
-  const DubinsHallway env = makeDubins();
+  const Fixture f;
+  const DubinsHallway& env = f.env;
   EXPECT_EQ(env.obsDim(), 4);
   EXPECT_EQ(env.goalDim(), 2);
   EXPECT_EQ(env.actionDim(), 1);
   EXPECT_EQ(env.startDim(), 3);
   EXPECT_TRUE(env.goalsTerminal());
+  EXPECT_FLOAT_EQ(env.goalRadius(), 0.1f);
   ASSERT_EQ(env.evalCases().size(), 5u);
   int up = 0, down = 0;
   for (const auto& c : env.evalCases()) {
-    up += c.goal[1] > 4.0f;
-    down += c.goal[1] < 3.0f;
+    up += c.goal[1] > 4.0f * f.cell;
+    down += c.goal[1] < 3.0f * f.cell;
   }
   EXPECT_GE(up, 2);
   EXPECT_GE(down, 2);
   // turn diameter larger than the corridor width (1 cell): turns need preparing
   EXPECT_GT(2 * env.speed() / env.maxTurnRate(), env.map().cellSize());
+  // the farthest evaluation goal is about 40 steps away along its plan
+  double longest = 0;
+  for (const auto& c : env.evalCases()) {
+    const PlanResult p = f.planner->plan(c.start.head(2), c.goal);
+    double len = (p.goals.col(0) - c.start.head(2)).norm();
+    for (Eigen::Index k = 1; k < p.goals.cols(); ++k) len += (p.goals.col(k) - p.goals.col(k - 1)).norm();
+    longest = std::max(longest, len / env.speed());
+  }
+  EXPECT_NEAR(longest, 40.0, 4.0);
 }
 
 TEST(DubinsHallway, StraightAndTurningMotion) {
-  DubinsHallway env = makeDubins();
-  env.resetTo(v({1.5f, 3.5f, 0.f}), v({10.5f, 3.5f}));
+  Fixture f;
+  DubinsHallway& env = f.env;
+  env.resetTo(f.pose(1.5f, 3.5f, 0.f), f.at(10.5f, 3.5f));
   StepResult r = env.step(v({0.f}));
-  EXPECT_NEAR(r.obs[0], 1.75f, 1e-5);
-  EXPECT_NEAR(r.obs[1], 3.5f, 1e-5);
+  EXPECT_NEAR(r.obs[0], 1.5f * f.cell + env.speed(), 1e-5);
+  EXPECT_NEAR(r.obs[1], 3.5f * f.cell, 1e-5);
   EXPECT_EQ(r.achieved_path.cols(), 5);
   r = env.step(v({1.f}));
   EXPECT_NEAR(std::atan2(r.obs[3], r.obs[2]), env.maxTurnRate(), 1e-5);
@@ -92,17 +102,19 @@ TEST(DubinsHallway, StraightAndTurningMotion) {
 }
 
 TEST(DubinsHallway, StuckOnWallContactUntilTheEnd) {
-  DubinsHallway env = makeDubins();
-  env.resetTo(v({9.5f, 3.5f, 0.f}), v({3.5f, 5.2f}));
+  Fixture f;
+  DubinsHallway& env = f.env;
+  env.resetTo(f.pose(9.5f, 3.5f, 0.f), f.at(3.5f, 5.2f));
   StepResult r;
   int steps = 0;
-  while (!env.stuck() && steps < 20) {
+  while (!env.stuck() && steps < 40) {
     r = env.step(v({0.f}));
     ++steps;
   }
   ASSERT_TRUE(env.stuck());
-  EXPECT_LT(r.obs[0], 11.0f);
-  EXPECT_GT(r.obs[0], 10.7f);
+  const float wall = 11.0f * f.cell;  // the hallway's end wall
+  EXPECT_LT(r.obs[0], wall);
+  EXPECT_GE(r.obs[0], wall - env.speed() / 5 - 1e-5);
   const Vector at = env.observation();
   for (int i = 0; i < 3; ++i) r = env.step(v({-1.f}));
   EXPECT_EQ((env.observation() - at).norm(), 0.0f);
@@ -112,57 +124,61 @@ TEST(DubinsHallway, StuckOnWallContactUntilTheEnd) {
 }
 
 TEST(DubinsHallway, GoalCheckedAtEverySubStep) {
-  DubinsHallway env = makeDubins();
-  // the goal sits half a step ahead: the end of the step is 0.125 away (outside radius 0.1)
-  env.resetTo(v({1.5f, 3.5f, 0.f}), v({1.625f, 3.5f}));
+  Fixture f;
+  DubinsHallway& env = f.env;
+  // the goal sits just past the first sub-step: the end of the step is outside the goal radius
+  const Vector start = f.pose(1.5f, 3.5f, 0.f);
+  const Vector goal = start.head(2) + Vector::Unit(2, 0) * static_cast<float>(0.8 * env.speed() / 5);
+  env.resetTo(start, goal);
   const StepResult r = env.step(v({0.f}));
-  EXPECT_GT((r.achieved_path.col(4) - env.envGoal()).norm(), env.goalRadius());
+  ASSERT_GT((r.achieved_path.col(4) - env.envGoal()).norm(), env.goalRadius());
   EXPECT_TRUE(r.terminal);
   EXPECT_EQ(r.reward, 1.0f);
 }
 
 TEST(DubinsHallway, SameSeedSameEpisodes) {
-  DubinsHallway a = makeDubins(), b = makeDubins();
+  Fixture fa, fb;
   Rng ra(42), rb(42);
   for (int ep = 0; ep < 20; ++ep) {
-    a.reset(ra);
-    b.reset(rb);
-    EXPECT_EQ((a.observation() - b.observation()).norm(), 0.0f);
-    EXPECT_EQ((a.envGoal() - b.envGoal()).norm(), 0.0f);
-    EXPECT_TRUE(a.map().freeWithMargin(a.observation()[0], a.observation()[1], 0.1));
-    EXPECT_TRUE(a.map().free(a.envGoal()[0], a.envGoal()[1]));
+    fa.env.reset(ra);
+    fb.env.reset(rb);
+    EXPECT_EQ((fa.env.observation() - fb.env.observation()).norm(), 0.0f);
+    EXPECT_EQ((fa.env.envGoal() - fb.env.envGoal()).norm(), 0.0f);
+    EXPECT_TRUE(fa.env.map().freeWithMargin(fa.env.observation()[0], fa.env.observation()[1], 0.05));
+    EXPECT_TRUE(fa.env.map().free(fa.env.envGoal()[0], fa.env.envGoal()[1]));
   }
 }
 
 TEST(DubinsHallway, RefusesStartsAndGoalsInWalls) {
-  DubinsHallway env = makeDubins();
-  EXPECT_THROW(env.resetTo(v({0.5f, 0.5f, 0.f}), v({3.5f, 5.2f})), UsageError);
-  EXPECT_THROW(env.resetTo(v({1.5f, 3.5f, 0.f}), v({2.5f, 5.5f})), UsageError);
-  EXPECT_THROW(env.resetTo(v({1.5f, 3.5f}), v({3.5f, 5.2f})), UsageError);
-  EXPECT_THROW(env.resetTo(v({1.5f, 3.5f, 0.f}), v({-1.f, 3.5f})), UsageError);
+  Fixture f;
+  EXPECT_THROW(f.env.resetTo(f.pose(0.5f, 0.5f, 0.f), f.at(3.5f, 5.2f)), UsageError);
+  EXPECT_THROW(f.env.resetTo(f.pose(1.5f, 3.5f, 0.f), f.at(2.5f, 5.5f)), UsageError);
+  EXPECT_THROW(f.env.resetTo(f.at(1.5f, 3.5f), f.at(3.5f, 5.2f)), UsageError);
+  EXPECT_THROW(f.env.resetTo(f.pose(1.5f, 3.5f, 0.f), f.at(-1.f, 3.5f)), UsageError);
 }
 
 TEST(DubinsHallway, EveryEvaluationGoalIsReachableAlongItsPlan) {
-  const YAML::Node cfg = loadEnvConfig("dubins_hallway");
-  const DubinsHallway env(cfg);
-  const auto planner = makePlanner(cfg, env);
-  for (const auto& c : env.evalCases()) {
-    const PlanResult p = planner->plan(c.start.head(2), c.goal);
+  const Fixture f;
+  for (const auto& c : f.env.evalCases()) {
+    const PlanResult p = f.planner->plan(c.start.head(2), c.goal);
     ASSERT_TRUE(p.ok) << p.message;
     std::vector<Vector> goals;
     for (Eigen::Index k = 0; k < p.goals.cols(); ++k) goals.push_back(p.goals.col(k));
-    EXPECT_TRUE(reachableInOrder(env, c.start, goals, env.maxEpisodeSteps())) << "goal " << c.goal.transpose();
+    EXPECT_TRUE(reachableInOrder(f.env, c.start, goals, f.env.maxEpisodeSteps())) << "goal " << c.goal.transpose();
   }
 }
 
 TEST(DubinsHallway, AJunctionReachedHeadingAlongTheHallwayTrapsTheCar) {
   // The myopic failure: the centre waypoint of junction A reached heading +x (the quickest way to it)
   // leaves no way into either branch.
-  const DubinsHallway env = makeDubins();
-  for (float y : {3.45f, 3.5f, 3.55f}) {
-    EXPECT_FALSE(reachableInOrder(env, v({3.41f, y, 0.f}), {v({3.5f, 5.2f})}, 20)) << "y " << y;
-    EXPECT_FALSE(reachableInOrder(env, v({3.41f, y, 0.f}), {v({3.5f, 1.8f})}, 20)) << "y " << y;
+  const Fixture f;
+  const Vector centre = f.at(3.5f, 3.5f);
+  const float r = 0.99f * f.env.goalRadius();
+  for (float dy : {-0.05f, 0.f, 0.05f}) {
+    const Vector p = v({centre[0] - std::sqrt(r * r - dy * dy), centre[1] + dy, 0.f});  // on the goal circle
+    EXPECT_FALSE(reachableInOrder(f.env, p, {f.at(3.5f, 5.2f)}, 24)) << "dy " << dy;
+    EXPECT_FALSE(reachableInOrder(f.env, p, {f.at(3.5f, 1.8f)}, 24)) << "dy " << dy;
   }
   // prepared on the opposite side and already turning, the same waypoint leads into the branch
-  EXPECT_TRUE(reachableInOrder(env, v({2.3f, 3.2f, 0.f}), {v({3.5f, 3.5f}), v({3.5f, 5.2f})}, 20));
+  EXPECT_TRUE(reachableInOrder(f.env, f.pose(2.0f, 3.5f, 0.f), {centre, f.at(3.5f, 5.2f)}, 24));
 }

@@ -2,17 +2,15 @@
 // free start and goal (HER asks about arbitrary achieved positions), and refuse bad requests with a reason.
 #include <gtest/gtest.h>
 
-#include "gcp_core/env/dubins_hallway.h"
-#include "gcp_core/env/registry.h"
+#include <sstream>
+
+#include "dubins_fixture.h"
 #include "gcp_core/planner/graph_planner.h"
 
 using namespace gcp::core;
 
 namespace {
-struct Fixture {
-  YAML::Node cfg = loadEnvConfig("dubins_hallway");
-  DubinsHallway env{cfg};
-  std::unique_ptr<Planner> planner = makePlanner(cfg, env);
+struct Fixture : test::DubinsFixture {
   double spacing = cfg["planner"]["goal_spacing"].as<double>();
 };
 Vector p2(float x, float y) { return (Vector(2) << x, y).finished(); }
@@ -23,7 +21,9 @@ void expectValid(const GridMap& map, const Vector& from, const Vector& goal, con
   EXPECT_LT((p.goals.col(p.goals.cols() - 1) - goal).norm(), 1e-5);
   Vector prev = from;
   for (Eigen::Index k = 0; k < p.goals.cols(); ++k) {
-    EXPECT_TRUE(map.segmentFree(prev[0], prev[1], p.goals(0, k), p.goals(1, k))) << "segment " << k << " crosses a wall";
+    EXPECT_TRUE(map.segmentFree(prev[0], prev[1], p.goals(0, k), p.goals(1, k)))
+        << "segment " << k << " of the plan " << from.transpose() << " -> " << goal.transpose() << " crosses a wall: " << prev.transpose()
+        << " -> " << p.goals.col(k).transpose();
     // the first goal may sit one goal radius further: a resampled point already reached (< 0.1) is dropped
     EXPECT_LE((p.goals.col(k) - prev).norm(), spacing + (k == 0 ? 0.1 : 0.0) + 1e-4);
     prev = p.goals.col(k);
@@ -33,10 +33,11 @@ void expectValid(const GridMap& map, const Vector& from, const Vector& goal, con
 
 TEST(GraphPlanner, EvaluationPlansGoThroughTheJunctions) {
   Fixture f;
-  const PlanResult p = f.planner->plan(p2(1.5f, 3.5f), p2(7.5f, 5.2f));
+  const PlanResult p = f.planner->plan(f.at(1.5f, 3.5f), f.at(7.5f, 5.2f));
   ASSERT_TRUE(p.ok) << p.message;
   Matrix expect(2, 4);
   expect << 3.5f, 5.5f, 7.5f, 7.5f, 3.5f, 3.5f, 3.5f, 5.2f;
+  expect *= f.cell;
   EXPECT_LT((p.goals - expect).norm(), 1e-5) << p.goals;
   for (const auto& c : f.env.evalCases()) expectValid(f.env.map(), c.start.head(2), c.goal, f.planner->plan(c.start.head(2), c.goal), f.spacing);
 }
@@ -46,8 +47,8 @@ TEST(GraphPlanner, AnswersForRandomFreeStartsAndGoals) {
   Rng rng(1);
   int n = 0;
   while (n < 500) {
-    const Vector a = p2(static_cast<float>(rng.uniform(0, 12)), static_cast<float>(rng.uniform(0, 7)));
-    const Vector b = p2(static_cast<float>(rng.uniform(0, 12)), static_cast<float>(rng.uniform(0, 7)));
+    const Vector a = f.at(static_cast<float>(rng.uniform(0, 12)), static_cast<float>(rng.uniform(0, 7)));
+    const Vector b = f.at(static_cast<float>(rng.uniform(0, 12)), static_cast<float>(rng.uniform(0, 7)));
     if (!f.env.map().free(a[0], a[1]) || !f.env.map().free(b[0], b[1])) continue;
     expectValid(f.env.map(), a, b, f.planner->plan(a, b), f.spacing);
     ++n;
@@ -57,31 +58,34 @@ TEST(GraphPlanner, AnswersForRandomFreeStartsAndGoals) {
 TEST(GraphPlanner, DropsGoalsAlreadyReachedAndOvershootsNothing) {
   Fixture f;
   // standing on junction A (within the goal radius): the plan starts with the next goal
-  const PlanResult p = f.planner->plan(p2(3.45f, 3.5f), p2(3.5f, 5.2f));
+  const Vector near_a = f.at(3.5f, 3.5f) - p2(0.05f, 0.f);  // 0.05 from the junction's centre
+  const PlanResult p = f.planner->plan(near_a, f.at(3.5f, 5.2f));
   ASSERT_TRUE(p.ok);
   ASSERT_EQ(p.goals.cols(), 1);
-  EXPECT_LT((p.goals.col(0) - p2(3.5f, 5.2f)).norm(), 1e-5);
+  EXPECT_LT((p.goals.col(0) - f.at(3.5f, 5.2f)).norm(), 1e-5);
   // at the final goal itself the plan is just the final goal
-  const PlanResult q = f.planner->plan(p2(3.5f, 5.2f), p2(3.5f, 5.2f));
+  const PlanResult q = f.planner->plan(f.at(3.5f, 5.2f), f.at(3.5f, 5.2f));
   ASSERT_TRUE(q.ok);
   EXPECT_EQ(q.goals.cols(), 1);
 }
 
 TEST(GraphPlanner, RefusesBadRequestsWithAReason) {
   Fixture f;
-  PlanResult p = f.planner->plan(p2(1.5f, 3.5f), p2(2.5f, 5.5f));
+  PlanResult p = f.planner->plan(f.at(1.5f, 3.5f), f.at(2.5f, 5.5f));
   EXPECT_FALSE(p.ok);
-  EXPECT_NE(p.message.find("goal (2.5, 5.5) is inside a wall"), std::string::npos) << p.message;
-  p = f.planner->plan(p2(1.5f, 3.5f), p2(20.f, 3.5f));
+  std::ostringstream wall;
+  wall << "goal (" << 2.5f * f.cell << ", " << 5.5f * f.cell << ") is inside a wall";
+  EXPECT_NE(p.message.find(wall.str()), std::string::npos) << p.message;
+  p = f.planner->plan(f.at(1.5f, 3.5f), f.at(20.f, 3.5f));
   EXPECT_FALSE(p.ok);
   EXPECT_NE(p.message.find("outside the map"), std::string::npos) << p.message;
-  p = f.planner->plan(p2(0.5f, 0.5f), p2(3.5f, 5.2f));
+  p = f.planner->plan(f.at(0.5f, 0.5f), f.at(3.5f, 5.2f));
   EXPECT_FALSE(p.ok);
   EXPECT_NE(p.message.find("start"), std::string::npos) << p.message;
-  p = f.planner->plan(p2(std::nanf(""), 3.5f), p2(3.5f, 5.2f));
+  p = f.planner->plan(p2(std::nanf(""), 3.5f), f.at(3.5f, 5.2f));
   EXPECT_FALSE(p.ok);
   EXPECT_NE(p.message.find("not finite"), std::string::npos);
-  p = f.planner->plan(Vector::Zero(3), p2(3.5f, 5.2f));
+  p = f.planner->plan(Vector::Zero(3), f.at(3.5f, 5.2f));
   EXPECT_FALSE(p.ok);
   EXPECT_NE(p.message.find("2-D"), std::string::npos);
 }
@@ -91,9 +95,11 @@ TEST(GraphPlanner, BatchedFirstGoalsMatchSinglePlans) {
   Matrix from(2, 3), goals(2, 3);
   from << 1.5f, 3.45f, 9.0f, 3.5f, 3.5f, 3.5f;
   goals << 7.5f, 3.5f, 3.5f, 1.8f, 5.2f, 1.8f;
+  from *= f.cell;
+  goals *= f.cell;
   const Matrix first = f.planner->firstGoals(from, goals);
   for (int i = 0; i < 3; ++i) EXPECT_LT((first.col(i) - f.planner->plan(from.col(i), goals.col(i)).goals.col(0)).norm(), 1e-6);
-  goals(1, 2) = 6.5f;  // (3.5, 6.5) is in the top wall
+  goals(1, 2) = 6.5f * f.cell;  // cell (3.5, 6.5) is in the top wall
   EXPECT_THROW(f.planner->firstGoals(from, goals), std::runtime_error);
 }
 

@@ -3,9 +3,8 @@
 // for the goals actually used, and the ablation switches relabel only what they name.
 #include <gtest/gtest.h>
 
+#include "dubins_fixture.h"
 #include "gcp_core/agent/goal_tracker.h"
-#include "gcp_core/env/dubins_hallway.h"
-#include "gcp_core/env/registry.h"
 #include "gcp_core/replay/episode_buffer.h"
 
 using namespace gcp::core;
@@ -28,16 +27,13 @@ class CountingPlanner : public Planner {
   const Planner& inner_;
 };
 
-struct Fixture {
-  YAML::Node cfg = loadEnvConfig("dubins_hallway");
-  DubinsHallway env{cfg};
-  std::unique_ptr<Planner> inner = makePlanner(cfg, env);
-  CountingPlanner planner{*inner};
+struct Fixture : test::DubinsFixture {
+  CountingPlanner counting{*planner};
 
-  /// A straight drive down the hallway from the evaluation start towards (10.5, 3.5), acting as gcp2.
+  /// A straight drive down the hallway from cell (1.5, 3.5) towards the far end, acting as `agent`.
   Episode drive(const char* agent, int steps) {
-    env.resetTo((Vector(3) << 1.5f, 3.5f, 0.f).finished(), (Vector(2) << 10.5f, 3.5f).finished());
-    GoalTracker t(planner, AgentSpec::parse(agent));
+    env.resetTo(pose(1.5f, 3.5f, 0.f), at(10.5f, 3.5f));
+    GoalTracker t(counting, AgentSpec::parse(agent));
     t.reset(env.achievedGoal(), env.envGoal());
     EpisodeWriter w;
     w.begin(env.observation(), env.achievedGoal(), env.envGoal());
@@ -62,7 +58,7 @@ int stateIndex(const Episode& ep, const Vector& g) {
 
 TEST(TwoGoalHer, RelabelsWithOrderedFutureAchievedGoals) {
   Fixture f;
-  EpisodeBuffer buf(1000, f.env, f.planner, AgentSpec::parse("gcp2"), HerConfig::parse("both", 1.0f));
+  EpisodeBuffer buf(1000, f.env, f.counting, AgentSpec::parse("gcp2"), HerConfig::parse("both", 1.0f));
   buf.add(f.drive("gcp2", 20));
   InputBuilder in(f.env, true);
   Rng rng(3);
@@ -82,12 +78,12 @@ TEST(TwoGoalHer, RelabelsWithOrderedFutureAchievedGoals) {
 
 TEST(TwoGoalHer, RecomputesRewardTerminalAndNextBgWithOneBatchedPlannerCall) {
   Fixture f;
-  EpisodeBuffer buf(1000, f.env, f.planner, AgentSpec::parse("gcp2"), HerConfig::parse("both", 0.8f));
+  EpisodeBuffer buf(1000, f.env, f.counting, AgentSpec::parse("gcp2"), HerConfig::parse("both", 0.8f));
   buf.add(f.drive("gcp2", 20));
   InputBuilder in(f.env, true);
   Rng rng(4);
   SampledGoals g;
-  f.planner.calls = f.planner.queries = 0;
+  f.counting.calls = f.counting.queries = 0;
   const SacBatch b = buf.sample(256, in, rng, &g);
   const Episode& ep = buf.episode(0);
   int reached = 0, relabelled = 0;
@@ -98,7 +94,7 @@ TEST(TwoGoalHer, RecomputesRewardTerminalAndNextBgWithOneBatchedPlannerCall) {
     EXPECT_EQ(b.terminal[i], hit_fg ? 1.f : 0.f);  // T(fg) for the conditioning fg, not the env's own end
     if (hit_bg && !hit_fg) {
       ++reached;
-      const PlanResult p = f.inner->plan(ep.ag.col(g.step[i] + 1), g.fg.col(i));  // eq. 5
+      const PlanResult p = f.planner->plan(ep.ag.col(g.step[i] + 1), g.fg.col(i));  // eq. 5
       EXPECT_LT((g.next_bg.col(i) - p.goals.col(0)).norm(), 1e-6);
     } else {
       EXPECT_EQ((g.next_bg.col(i) - g.bg.col(i)).norm(), 0.f);
@@ -106,8 +102,8 @@ TEST(TwoGoalHer, RecomputesRewardTerminalAndNextBgWithOneBatchedPlannerCall) {
     relabelled += g.relabelled[i];
   }
   EXPECT_GT(reached, 10);
-  EXPECT_EQ(f.planner.calls, 1);
-  EXPECT_EQ(f.planner.queries, reached);
+  EXPECT_EQ(f.counting.calls, 1);
+  EXPECT_EQ(f.counting.queries, reached);
   EXPECT_NEAR(relabelled / 256.0, 0.8, 0.08);
   // the next input carries bg': its goal block differs from the input's exactly where bg switched
   for (int i = 0; i < 256; ++i) {
@@ -120,7 +116,7 @@ TEST(TwoGoalHer, AblationsRelabelOnlyWhatTheyName) {
   Fixture f;
   InputBuilder in(f.env, true);
   for (const char* mode : {"bg_only", "fg_only", "none"}) {
-    EpisodeBuffer buf(1000, f.env, f.planner, AgentSpec::parse("gcp2"), HerConfig::parse(mode, 1.0f));
+    EpisodeBuffer buf(1000, f.env, f.counting, AgentSpec::parse("gcp2"), HerConfig::parse(mode, 1.0f));
     buf.add(f.drive("gcp2", 20));
     Rng rng(5);
     SampledGoals g;
@@ -139,12 +135,12 @@ TEST(TwoGoalHer, AblationsRelabelOnlyWhatTheyName) {
 
 TEST(SingleGoalHer, MyopicAgentLearnsTheStandardGcMdp) {
   Fixture f;
-  EpisodeBuffer buf(1000, f.env, f.planner, AgentSpec::parse("sac_her_seq"), HerConfig::parse("both", 0.8f));
+  EpisodeBuffer buf(1000, f.env, f.counting, AgentSpec::parse("sac_her_seq"), HerConfig::parse("both", 0.8f));
   buf.add(f.drive("sac_her_seq", 20));
   InputBuilder in(f.env, false);
   Rng rng(6);
   SampledGoals g;
-  f.planner.calls = 0;
+  f.counting.calls = 0;
   const SacBatch b = buf.sample(256, in, rng, &g);
   const Episode& ep = buf.episode(0);
   for (int i = 0; i < 256; ++i) {
@@ -153,13 +149,13 @@ TEST(SingleGoalHer, MyopicAgentLearnsTheStandardGcMdp) {
     EXPECT_EQ(b.terminal[i], hit ? 1.f : 0.f);  // reaching its goal is terminal in its loss
     EXPECT_EQ((g.next_bg.col(i) - g.bg.col(i)).norm(), 0.f);  // the goal is fixed
   }
-  EXPECT_EQ(f.planner.calls, 0);
+  EXPECT_EQ(f.counting.calls, 0);
   EXPECT_EQ(b.input.rows(), 8);
 }
 
 TEST(EpisodeBufferTest, DropsOldestEpisodesBeyondCapacity) {
   Fixture f;
-  EpisodeBuffer buf(50, f.env, f.planner, AgentSpec::parse("gcp2"), HerConfig{});
+  EpisodeBuffer buf(50, f.env, f.counting, AgentSpec::parse("gcp2"), HerConfig{});
   for (int i = 0; i < 4; ++i) buf.add(f.drive("gcp2", 20));
   EXPECT_EQ(buf.transitions(), 40);
   EXPECT_EQ(buf.episodes(), 2u);

@@ -2,20 +2,14 @@
 // learning terminal for the conditioning goals.
 #include <gtest/gtest.h>
 
+#include "dubins_fixture.h"
 #include "gcp_core/agent/goal_tracker.h"
 #include "gcp_core/agent/xgc.h"
-#include "gcp_core/env/dubins_hallway.h"
-#include "gcp_core/env/registry.h"
 
 using namespace gcp::core;
 
 namespace {
-struct Fixture {
-  YAML::Node cfg = loadEnvConfig("dubins_hallway");
-  DubinsHallway env{cfg};
-  std::unique_ptr<Planner> planner = makePlanner(cfg, env);
-};
-Vector p2(float x, float y) { return (Vector(2) << x, y).finished(); }
+using Fixture = test::DubinsFixture;
 StepResult stepAt(const Vector& end) {
   StepResult r;
   r.achieved_path = end;
@@ -27,50 +21,51 @@ StepResult stepAt(const Vector& end) {
 TEST(GoalTracker, ReplansOnlyWhenTheFirstGoalIsReached) {
   Fixture f;
   GoalTracker t(*f.planner, AgentSpec::parse("gcp2"));
-  t.reset(p2(1.5f, 3.5f), p2(7.5f, 5.2f));  // plan (3.5,3.5) (5.5,3.5) (7.5,3.5) (7.5,5.2)
+  t.reset(f.at(1.5f, 3.5f), f.at(7.5f, 5.2f));  // plan (3.5,3.5) (5.5,3.5) (7.5,3.5) (7.5,5.2)
   ASSERT_EQ(t.plan().cols(), 4);
-  EXPECT_LT((t.bg() - p2(3.5f, 3.5f)).norm(), 1e-6);
-  EXPECT_LT((t.fg() - p2(5.5f, 3.5f)).norm(), 1e-6);
+  EXPECT_LT((t.bg() - f.at(3.5f, 3.5f)).norm(), 1e-6);
+  EXPECT_LT((t.fg() - f.at(5.5f, 3.5f)).norm(), 1e-6);
   // a step that ends elsewhere (even where a fresh plan would differ) keeps the plan: eq. 3
-  EXPECT_FALSE(t.update(f.env, stepAt(p2(2.6f, 3.3f))));
+  EXPECT_FALSE(t.update(f.env, stepAt(f.at(2.6f, 3.3f))));
   EXPECT_EQ(t.plan().cols(), 4);
   EXPECT_EQ(t.switches(), 0);
-  // 0.09 from bg: switch, replanned from the reached position
-  EXPECT_TRUE(t.update(f.env, stepAt(p2(3.41f, 3.5f))));
+  // 0.09 from bg (radius 0.1): switch, replanned from the reached position
+  EXPECT_TRUE(t.update(f.env, stepAt(f.at(3.5f, 3.5f) - Vector::Unit(2, 0) * 0.09f)));
   EXPECT_EQ(t.switches(), 1);
-  EXPECT_LT((t.bg() - p2(5.5f, 3.5f)).norm(), 1e-6);
-  EXPECT_LT((t.fg() - p2(7.5f, 3.5f)).norm(), 1e-6);
-  EXPECT_LT((t.lastSwitch().previous_bg - p2(3.5f, 3.5f)).norm(), 1e-6);
+  EXPECT_LT((t.bg() - f.at(5.5f, 3.5f)).norm(), 1e-6);
+  EXPECT_LT((t.fg() - f.at(7.5f, 3.5f)).norm(), 1e-6);
+  EXPECT_LT((t.lastSwitch().previous_bg - f.at(3.5f, 3.5f)).norm(), 1e-6);
   EXPECT_EQ(t.lastSwitch().plan_left, 3);
 }
 
 TEST(GoalTracker, ConditioningGoalsPerAgent) {
   Fixture f;
-  const Vector start = p2(1.5f, 3.5f), goal = p2(7.5f, 5.2f);
+  const Vector start = f.at(1.5f, 3.5f), goal = f.at(7.5f, 5.2f);
   auto tracker = [&](const char* name) {
     GoalTracker t(*f.planner, AgentSpec::parse(name));
     t.reset(start, goal);
     return t;
   };
-  EXPECT_LT((tracker("gcp3").fg() - p2(7.5f, 3.5f)).norm(), 1e-6);
+  EXPECT_LT((tracker("gcp3").fg() - f.at(7.5f, 3.5f)).norm(), 1e-6);
   EXPECT_LT((tracker("gcp4").fg() - goal).norm(), 1e-6);
   EXPECT_LT((tracker("gcp9").fg() - goal).norm(), 1e-6);  // min(N, len)
   EXPECT_LT((tracker("gcp_final").fg() - goal).norm(), 1e-6);
   EXPECT_LT((tracker("sac_her").goal() - goal).norm(), 1e-6);
-  EXPECT_LT((tracker("sac_her_seq").goal() - p2(3.5f, 3.5f)).norm(), 1e-6);
-  EXPECT_LT((tracker("sac_her_seq").storedBg() - p2(3.5f, 3.5f)).norm(), 1e-6);
+  EXPECT_LT((tracker("sac_her_seq").goal() - f.at(3.5f, 3.5f)).norm(), 1e-6);
+  EXPECT_LT((tracker("sac_her_seq").storedBg() - f.at(3.5f, 3.5f)).norm(), 1e-6);
   EXPECT_LT((tracker("sac_her").storedBg() - goal).norm(), 1e-6);
 }
 
 TEST(XgcRules, RewardForBgAndTerminalOnlyForTheConditioningFg) {
   Fixture f;
   Matrix path(2, 2);
-  path << 3.0f, 3.45f, 3.5f, 3.5f;  // second sub-step within 0.05 of (3.5, 3.5)
+  path << 3.0f, 3.45f, 3.5f, 3.5f;  // second sub-step within 0.05 cell of junction A's centre
+  path *= f.cell;
   const Vector obs = Vector::Zero(4);
-  EXPECT_EQ(xgcReward(f.env, path, obs, p2(3.5f, 3.5f)), 1.0f);
-  EXPECT_EQ(xgcReward(f.env, path, obs, p2(5.5f, 3.5f)), 0.0f);
-  EXPECT_TRUE(xgcTerminal(f.env, path, obs, p2(3.5f, 3.5f)));
-  EXPECT_FALSE(xgcTerminal(f.env, path, obs, p2(5.5f, 3.5f)));  // bg reached, fg elsewhere: not terminal
+  EXPECT_EQ(xgcReward(f.env, path, obs, f.at(3.5f, 3.5f)), 1.0f);
+  EXPECT_EQ(xgcReward(f.env, path, obs, f.at(5.5f, 3.5f)), 0.0f);
+  EXPECT_TRUE(xgcTerminal(f.env, path, obs, f.at(3.5f, 3.5f)));
+  EXPECT_FALSE(xgcTerminal(f.env, path, obs, f.at(5.5f, 3.5f)));  // bg reached, fg elsewhere: not terminal
 }
 
 TEST(AgentSpec, ParsesNamesAndRefusesOthers) {

@@ -10,7 +10,8 @@ namespace gcp::core {
 
 /// Shortest path on an expert waypoint graph over a 2-D map. Start and goal join the graph through
 /// wall-free segments to visible nodes; the path is resampled so consecutive goals are at most
-/// `goal_spacing` apart, and leading goals already within `goal_radius` of the start are dropped.
+/// `goal_spacing` apart, and leading goals already within `goal_radius` of the start are dropped where
+/// the start sees the goal that follows them.
 class GraphPlanner : public Planner {
  public:
   /// nodes: 2 x N; edges: index pairs (undirected); every edge must be wall-free.
@@ -34,7 +35,7 @@ class GraphPlanner : public Planner {
 };
 
 /// Resample a polyline (2 x M, first column = start) into goals: each segment split into
-/// ceil(length / spacing) equal parts; leading goals within radius of the start dropped, the last kept.
-Matrix resamplePath(const Matrix& polyline, double spacing, double radius);
+/// ceil(length / spacing) equal parts (the start itself is not a goal; zero-length hops are skipped).
+Matrix resamplePath(const Matrix& polyline, double spacing);
 
 }  // namespace gcp::core
