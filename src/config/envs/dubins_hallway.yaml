@@ -1,10 +1,10 @@
 # Dubins Hallway (paper sec. 5.1): a kinematic car in a hallway one cell (0.5) wide, x from 0 to 5.5,
 # with a cross junction at x = 1.75 and x = 3.75 (a branch up and a branch down at each). The car turns
-# with radius speed / max_turn_rate = 0.45, so its turn diameter (0.9) exceeds the corridor width (0.5):
+# with radius speed / max_turn_rate = 0.4, so its turn diameter (0.8) exceeds the corridor width (0.5):
 # entering a branch needs preparing on the opposite side of the hallway before the junction, and the side
 # depends on the goal after the junction. A car that reaches a junction's centre waypoint (radius 0.1)
-# heading along the hallway cannot enter either branch: it would have to start its turn 0.2 before the
-# centre (checked by exhaustive search in test_dubins.cpp).
+# heading along the hallway cannot enter either branch: it would have to start its turn 0.15 before the
+# centre, outside the goal radius (checked by exhaustive search in test_dubins.cpp).
 name: dubins_hallway
 map:
   cell_size: 0.5
@@ -19,7 +19,7 @@ map:
     ############
 dynamics:
   speed: 0.125         # distance per step
-  max_turn_rate: 0.277778  # rad per step at action +-1 (turn radius 0.45)
+  max_turn_rate: 0.3125  # rad per step at action +-1 (turn radius 0.4)
   substeps: 5          # integration and goal checks per step
 goal_radius: 0.1
 max_episode_steps: 50
