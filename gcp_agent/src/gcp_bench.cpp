@@ -35,11 +35,11 @@ double updatesPerSecond(int input_dim, int action_dim, const std::vector<int>& h
   return updates / seconds(t0);
 }
 
-/// Environment steps/s of a whole training run (acting, replay with HER, one update per step, evaluation).
-double trainStepsPerSecond(const std::string& env, const std::string& agent, long steps, int threads) {
+/// Seconds of one whole gcp_train run (acting, replay with HER, one update per step, evaluations).
+double trainSeconds(const std::string& env, const std::string& agent, long steps, long random_steps, int threads) {
   YAML::Node over;
   over["steps"] = steps;
-  over["random_steps"] = 256;  // time the learning phase, not the random warm-up
+  over["random_steps"] = random_steps;
   over["eval_every"] = steps;
   over["threads"] = threads;
   over["progress_seconds"] = 1e9;
@@ -51,7 +51,16 @@ double trainStepsPerSecond(const std::string& env, const std::string& agent, lon
   t.run(dir.string(), sink);
   const double s = seconds(t0);
   std::filesystem::remove_all(dir);
-  return steps / s;
+  return s;
+}
+
+/// Training steps/s of the learning phase (one update per step): the difference of a short and a long
+/// run with the same random warm-up, so start-up, warm-up and the evaluations cancel out.
+double trainStepsPerSecond(const std::string& env, const std::string& agent, long steps, int threads) {
+  const long warm = 300;
+  const double t_short = trainSeconds(env, agent, warm + steps / 5, warm, threads);
+  const double t_long = trainSeconds(env, agent, warm + steps, warm, threads);
+  return (steps - steps / 5) / (t_long - t_short);
 }
 }  // namespace
 
@@ -59,8 +68,8 @@ int main(int argc, char** argv) {
   return agent::runTool("gcp_bench", [&] {
     const agent::Args args(argc, argv,
                            {{"updates", "timed SAC updates per row (default 300)"},
-                            {"steps", "environment steps of the whole-loop rows (default 3000)"},
-                            {"env", "environment of the whole-loop rows (default dubins_hallway)"}},
+                            {"steps", "learning-phase steps of the training rows (default 3000)"},
+                            {"env", "environment of the training rows (default dubins_hallway)"}},
                            "usage: gcp_bench [--updates N] [--steps N] [--env NAME]");
     if (args.help()) {
       std::cout << args.usage();
@@ -69,7 +78,7 @@ int main(int argc, char** argv) {
     const int updates = static_cast<int>(args.getLong("updates", 300));
     const long steps = args.getLong("steps", 3000);
     const std::string env = args.get("env", "dubins_hallway");
-    if (updates < 1 || steps < 300) throw core::UsageError("--updates must be >= 1 and --steps >= 300");
+    if (updates < 1 || steps < 500) throw core::UsageError("--updates must be >= 1 and --steps >= 500");
     std::printf("| benchmark | shape | threads | rate |\n|---|---|---|---|\n");
     for (int threads : {1, 2}) {
       const double u = updatesPerSecond(12, 1, {256, 256}, 256, threads, updates);
@@ -83,7 +92,7 @@ int main(int argc, char** argv) {
     }
     for (int threads : {1, 2}) {
       const double s = trainStepsPerSecond(env, "gcp2", steps, threads);
-      std::printf("| gcp_train whole loop, %s gcp2, 1 update/step | [256,256] batch 256 | %d | %.1f steps/s |\n", env.c_str(), threads, s);
+      std::printf("| gcp_train learning phase, %s gcp2, 1 update/step | [256,256] batch 256 | %d | %.1f steps/s |\n", env.c_str(), threads, s);
       std::fflush(stdout);
     }
     return 0;

@@ -46,6 +46,18 @@ struct Fixture : test::DubinsFixture {
     }
     return w.finish();
   }
+
+  /// A buffer for `agent` holding one 20-step drive, sampled once: n transitions with seed `seed`.
+  SacBatch sampleDrive(const char* agent, const char* mode, float prob, std::uint64_t seed, int n, SampledGoals* g) {
+    buf = std::make_unique<EpisodeBuffer>(1000, env, counting, AgentSpec::parse(agent), HerConfig::parse(mode, prob));
+    buf->add(drive(agent, 20));
+    inputs = std::make_unique<InputBuilder>(env, AgentSpec::parse(agent).twoGoals());
+    Rng rng(seed);
+    counting.calls = counting.queries = 0;
+    return buf->sample(n, *inputs, rng, g);
+  }
+  std::unique_ptr<EpisodeBuffer> buf;
+  std::unique_ptr<InputBuilder> inputs;
 };
 
 /// Index k of the state whose achieved goal equals g, or -1.
@@ -58,13 +70,9 @@ int stateIndex(const Episode& ep, const Vector& g) {
 
 TEST(TwoGoalHer, RelabelsWithOrderedFutureAchievedGoals) {
   Fixture f;
-  EpisodeBuffer buf(1000, f.env, f.counting, AgentSpec::parse("gcp2"), HerConfig::parse("both", 1.0f));
-  buf.add(f.drive("gcp2", 20));
-  InputBuilder in(f.env, true);
-  Rng rng(3);
   SampledGoals g;
-  buf.sample(256, in, rng, &g);
-  const Episode& ep = buf.episode(0);
+  f.sampleDrive("gcp2", "both", 1.0f, 3, 256, &g);
+  const Episode& ep = f.buf->episode(0);
   for (int i = 0; i < 256; ++i) {
     ASSERT_TRUE(g.relabelled[i]);
     const int k1 = stateIndex(ep, g.bg.col(i)), k2 = stateIndex(ep, g.fg.col(i));
@@ -78,14 +86,9 @@ TEST(TwoGoalHer, RelabelsWithOrderedFutureAchievedGoals) {
 
 TEST(TwoGoalHer, RecomputesRewardTerminalAndNextBgWithOneBatchedPlannerCall) {
   Fixture f;
-  EpisodeBuffer buf(1000, f.env, f.counting, AgentSpec::parse("gcp2"), HerConfig::parse("both", 0.8f));
-  buf.add(f.drive("gcp2", 20));
-  InputBuilder in(f.env, true);
-  Rng rng(4);
   SampledGoals g;
-  f.counting.calls = f.counting.queries = 0;
-  const SacBatch b = buf.sample(256, in, rng, &g);
-  const Episode& ep = buf.episode(0);
+  const SacBatch b = f.sampleDrive("gcp2", "both", 0.8f, 4, 256, &g);
+  const Episode& ep = f.buf->episode(0);
   int reached = 0, relabelled = 0;
   for (int i = 0; i < 256; ++i) {
     const auto path = ep.path(g.step[i]);
@@ -114,14 +117,10 @@ TEST(TwoGoalHer, RecomputesRewardTerminalAndNextBgWithOneBatchedPlannerCall) {
 
 TEST(TwoGoalHer, AblationsRelabelOnlyWhatTheyName) {
   Fixture f;
-  InputBuilder in(f.env, true);
   for (const char* mode : {"bg_only", "fg_only", "none"}) {
-    EpisodeBuffer buf(1000, f.env, f.counting, AgentSpec::parse("gcp2"), HerConfig::parse(mode, 1.0f));
-    buf.add(f.drive("gcp2", 20));
-    Rng rng(5);
     SampledGoals g;
-    buf.sample(128, in, rng, &g);
-    const Episode& ep = buf.episode(0);
+    f.sampleDrive("gcp2", mode, 1.0f, 5, 128, &g);
+    const Episode& ep = f.buf->episode(0);
     int bg_changed = 0, fg_changed = 0;
     for (int i = 0; i < 128; ++i) {
       bg_changed += (g.bg.col(i) - ep.bg.col(g.step[i])).norm() > 1e-6;
@@ -135,14 +134,9 @@ TEST(TwoGoalHer, AblationsRelabelOnlyWhatTheyName) {
 
 TEST(SingleGoalHer, MyopicAgentLearnsTheStandardGcMdp) {
   Fixture f;
-  EpisodeBuffer buf(1000, f.env, f.counting, AgentSpec::parse("sac_her_seq"), HerConfig::parse("both", 0.8f));
-  buf.add(f.drive("sac_her_seq", 20));
-  InputBuilder in(f.env, false);
-  Rng rng(6);
   SampledGoals g;
-  f.counting.calls = 0;
-  const SacBatch b = buf.sample(256, in, rng, &g);
-  const Episode& ep = buf.episode(0);
+  const SacBatch b = f.sampleDrive("sac_her_seq", "both", 0.8f, 6, 256, &g);
+  const Episode& ep = f.buf->episode(0);
   for (int i = 0; i < 256; ++i) {
     const bool hit = f.env.reached(ep.path(g.step[i]), g.bg.col(i));
     EXPECT_EQ(b.reward[i], hit ? 1.f : 0.f);
