@@ -1,0 +1,8 @@
+# The agent's training status, published at 1 Hz on `status`.
+Header header
+uint64 steps
+float32 steps_per_second
+float32 success_rate       # latest evaluation; NaN before the first
+float32 critic_loss
+float32 actor_loss
+float32 temperature

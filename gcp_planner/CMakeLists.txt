@@ -1,0 +1,15 @@
+cmake_minimum_required(VERSION 3.16)
+project(gcp_planner CXX)
+
+find_package(catkin REQUIRED COMPONENTS gcp_core gcp_msgs roscpp nav_msgs visualization_msgs)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(OpenMP REQUIRED)
+find_package(yaml-cpp REQUIRED)
+catkin_package()
+
+add_executable(planner_node src/planner_node.cpp)
+target_include_directories(planner_node PRIVATE ${catkin_INCLUDE_DIRS})
+target_link_libraries(planner_node ${catkin_LIBRARIES} Eigen3::Eigen OpenMP::OpenMP_CXX yaml-cpp)
+target_compile_features(planner_node PRIVATE cxx_std_17)
+add_dependencies(planner_node ${catkin_EXPORTED_TARGETS})
+install(TARGETS planner_node RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

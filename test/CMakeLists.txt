@@ -1,0 +1,17 @@
+cmake_minimum_required(VERSION 3.16)
+project(gcp_test CXX)
+
+find_package(catkin REQUIRED COMPONENTS gcp_core gcp_msgs roscpp nav_msgs)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(OpenMP REQUIRED)
+find_package(yaml-cpp REQUIRED)
+catkin_package()
+
+if(CATKIN_ENABLE_TESTING)
+  find_package(rostest REQUIRED)
+  add_rostest_gtest(planner_service_test test/planner.test test/test_planner_service.cpp)
+  target_include_directories(planner_service_test PRIVATE ${catkin_INCLUDE_DIRS})
+  target_link_libraries(planner_service_test ${catkin_LIBRARIES} Eigen3::Eigen OpenMP::OpenMP_CXX yaml-cpp)
+  target_compile_features(planner_service_test PRIVATE cxx_std_17)
+  add_dependencies(planner_service_test ${catkin_EXPORTED_TARGETS})
+endif()
