@@ -9,6 +9,7 @@
   <depend>gcp_core</depend>
   <depend>gcp_msgs</depend>
   <depend>gcp_planner</depend>
+  <depend>gcp_sim</depend>
   <depend>roscpp</depend>
   <depend>nav_msgs</depend>
   <test_depend>rostest</test_depend>

@@ -46,9 +46,8 @@ std::unique_ptr<Planner> makePlanner(const YAML::Node& c, const Env& env) {
   const auto p = need(c, "planner", "env");
   const auto type = as<std::string>(need(p, "type", "env.planner"), "env.planner.type");
   if (type == "graph") {
-    const auto* d = dynamic_cast<const DubinsHallway*>(&env);
-    if (d == nullptr) throw UsageError("planner type 'graph' needs a 2-D map environment");
-    return std::make_unique<GraphPlanner>(GraphPlanner::fromYaml(p, d->map(), env.goalRadius()));
+    if (env.gridMap() == nullptr) throw UsageError("planner type 'graph' needs a 2-D map environment");
+    return std::make_unique<GraphPlanner>(GraphPlanner::fromYaml(p, *env.gridMap(), env.goalRadius()));
   }
   throw UsageError("unknown planner type '" + type + "'; expected graph");
 }

@@ -39,6 +39,8 @@ class DubinsHallway : public Env {
   /// One cell: the goal radius must stay visible to the networks next to the map's extent.
   Vector goalDeltaScale() const override;
 
+  Eigen::Vector4d agentPose() const override { return {x_, y_, 0.0, th_}; }
+  const GridMap* gridMap() const override { return &map_; }
   const GridMap& map() const { return map_; }
   bool stuck() const { return stuck_; }
   double speed() const { return speed_; }

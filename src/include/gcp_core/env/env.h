@@ -8,6 +8,8 @@
 
 namespace gcp::core {
 
+class GridMap;
+
 /// What one environment step produced.
 struct StepResult {
   Vector obs;            ///< observation of s_{t+1}
@@ -68,6 +70,11 @@ class Env {
   virtual Vector goalScale() const = 0;
   /// Scale of goal differences (goal - achieved goal) in the network input; the goal scale by default.
   virtual Vector goalDeltaScale() const { return goalScale(); }
+
+  /// Pose of the agent for visualisation (x, y, z, yaw).
+  virtual Eigen::Vector4d agentPose() const = 0;
+  /// The 2-D occupancy map, for environments that have one (walls for markers and planners).
+  virtual const GridMap* gridMap() const { return nullptr; }
 };
 
 }  // namespace gcp::core

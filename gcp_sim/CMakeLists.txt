@@ -1,0 +1,15 @@
+cmake_minimum_required(VERSION 3.16)
+project(gcp_sim CXX)
+
+find_package(catkin REQUIRED COMPONENTS gcp_core gcp_msgs roscpp rosgraph_msgs geometry_msgs tf2_ros visualization_msgs)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(OpenMP REQUIRED)
+find_package(yaml-cpp REQUIRED)
+catkin_package()
+
+add_executable(sim_node src/sim_node.cpp)
+target_include_directories(sim_node PRIVATE ${catkin_INCLUDE_DIRS})
+target_link_libraries(sim_node ${catkin_LIBRARIES} Eigen3::Eigen OpenMP::OpenMP_CXX yaml-cpp)
+target_compile_features(sim_node PRIVATE cxx_std_17)
+add_dependencies(sim_node ${catkin_EXPORTED_TARGETS})
+install(TARGETS sim_node RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

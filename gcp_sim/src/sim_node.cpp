@@ -1,0 +1,224 @@
+// sim_node: an environment of gcp_core behind topics.
+//   ~env (string, dubins_hallway)   environment by name
+//   ~mode (string, lockstep)        lockstep: each valid action is answered by exactly one state;
+//                                   realtime: steps at ~rate Hz holding the last action
+//   ~rate (double, 10)              steps per second in realtime mode
+//   ~seed (int, 0)                  seed of the training start/goal draws (the trainer's env stream)
+//   ~dt (double, 0.1)               simulated seconds per step, published on /clock
+//   ~frame_id (string, world)       fixed frame; the agent frame is "agent"
+// Topics: state (gcp_msgs/State, out), action (gcp_msgs/Action, in), /clock, tf world -> agent,
+// markers (visualization_msgs/MarkerArray: walls and goal). Service: reset (gcp_msgs/Reset).
+#include <gcp_msgs/Action.h>
+#include <gcp_msgs/Reset.h>
+#include <gcp_msgs/State.h>
+#include <geometry_msgs/TransformStamped.h>
+#include <ros/ros.h>
+#include <rosgraph_msgs/Clock.h>
+#include <tf2_ros/transform_broadcaster.h>
+#include <visualization_msgs/MarkerArray.h>
+
+#include <cmath>
+#include <mutex>
+
+#include "gcp_core/env/grid_map.h"
+#include "gcp_core/env/registry.h"
+#include "gcp_core/train/trainer.h"
+
+namespace gcp::sim {
+
+/// ROS wrapper of a gcp_core environment; all simulation is the core's.
+class SimRos {
+ public:
+  SimRos(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
+    std::string env_name, mode;
+    int seed = 0;
+    pnh.param<std::string>("env", env_name, "dubins_hallway");
+    pnh.param<std::string>("mode", mode, "lockstep");
+    pnh.param<std::string>("frame_id", frame_, "world");
+    pnh.param("seed", seed, 0);
+    pnh.param("dt", dt_, 0.1);
+    double rate = 10;
+    pnh.param("rate", rate, 10.0);
+    if (mode != "lockstep" && mode != "realtime") throw core::UsageError("~mode must be lockstep or realtime, got '" + mode + "'");
+    if (seed < 0) throw core::UsageError("~seed must be >= 0");
+    if (!(rate > 0) || !(dt_ > 0)) throw core::UsageError("~rate and ~dt must be positive");
+    realtime_ = mode == "realtime";
+    env_ = core::makeEnv(core::loadEnvConfig(env_name));
+    rng_ = core::RunRngs(static_cast<std::uint64_t>(seed)).env;
+    state_pub_ = nh.advertise<gcp_msgs::State>("state", 10);
+    clock_pub_ = nh.advertise<rosgraph_msgs::Clock>("/clock", 10);
+    marker_pub_ = nh.advertise<visualization_msgs::MarkerArray>("markers", 1, true);
+    action_sub_ = nh.subscribe("action", 10, &SimRos::onAction, this);
+    reset_srv_ = nh.advertiseService("reset", &SimRos::onReset, this);
+    if (realtime_) timer_ = nh.createWallTimer(ros::WallDuration(1.0 / rate), [this](const ros::WallTimerEvent&) { tick(); });
+    ROS_INFO("sim_node: %s in %s mode (call reset to start an episode)", env_name.c_str(), mode.c_str());
+  }
+
+ private:
+  bool onReset(gcp_msgs::Reset::Request& req, gcp_msgs::Reset::Response& res) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    try {
+      if (req.use_eval_case) {
+        const auto cases = env_->evalCases();
+        if (req.eval_case >= cases.size())
+          throw core::UsageError("eval_case " + std::to_string(req.eval_case) + " out of range: the set has " + std::to_string(cases.size()) + " cases");
+        env_->resetTo(cases[req.eval_case].start, cases[req.eval_case].goal);
+      } else if (!req.start.empty() || !req.goal.empty()) {
+        env_->resetTo(Eigen::Map<const core::Vector>(req.start.data(), static_cast<Eigen::Index>(req.start.size())),
+                      Eigen::Map<const core::Vector>(req.goal.data(), static_cast<Eigen::Index>(req.goal.size())));
+      } else {
+        env_->reset(rng_);
+      }
+    } catch (const core::UsageError& e) {
+      res.success = false;
+      res.message = e.what();
+      ROS_WARN("sim_node: reset refused: %s", e.what());
+      return true;
+    }
+    ++episode_;
+    step_ = 0;
+    done_ = false;
+    last_action_ = core::Vector::Zero(env_->actionDim());
+    res.state = publish(nullptr);
+    res.success = true;
+    publishMarkers();
+    return true;
+  }
+
+  void onAction(const gcp_msgs::Action& a) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    const std::string why = check(a);
+    if (!why.empty()) {
+      ROS_WARN("sim_node: action rejected: %s", why.c_str());
+      return;
+    }
+    last_action_ = Eigen::Map<const core::Vector>(a.values.data(), env_->actionDim());
+    if (!realtime_) stepOnce();
+  }
+
+  /// Why an action may not step the simulation, or "" if it may.
+  std::string check(const gcp_msgs::Action& a) const {
+    if (episode_ == 0) return "no episode yet: call the reset service first";
+    if (static_cast<int>(a.values.size()) != env_->actionDim())
+      return "action has " + std::to_string(a.values.size()) + " values, " + env_->name() + " expects " + std::to_string(env_->actionDim());
+    for (float v : a.values)
+      if (!std::isfinite(v)) return "action holds a NaN or Inf";
+    if (a.episode != episode_ || (!realtime_ && a.step != step_))
+      return "stale action for episode " + std::to_string(a.episode) + " step " + std::to_string(a.step) + "; the current state is episode " +
+             std::to_string(episode_) + " step " + std::to_string(step_);
+    if (done_) return "episode " + std::to_string(episode_) + " has ended: call reset";
+    return "";
+  }
+
+  void tick() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (episode_ > 0 && !done_) stepOnce();
+  }
+
+  void stepOnce() {
+    const core::StepResult r = env_->step(last_action_);
+    ++step_;
+    done_ = r.terminal || r.truncated;
+    publish(&r);
+  }
+
+  gcp_msgs::State publish(const core::StepResult* r) {
+    sim_time_ += ros::Duration(r != nullptr ? dt_ : 0.0);
+    rosgraph_msgs::Clock clock;
+    clock.clock = sim_time_;
+    clock_pub_.publish(clock);
+    gcp_msgs::State s;
+    s.header.stamp = sim_time_;
+    s.header.frame_id = frame_;
+    s.episode = episode_;
+    s.step = step_;
+    const core::Vector obs = env_->observation(), ag = env_->achievedGoal();
+    s.observation.assign(obs.data(), obs.data() + obs.size());
+    s.achieved_goal.assign(ag.data(), ag.data() + ag.size());
+    s.env_goal.assign(env_->envGoal().data(), env_->envGoal().data() + env_->envGoal().size());
+    if (r != nullptr) {
+      s.terminal = r->terminal;
+      s.truncated = r->truncated;
+      s.reward = r->reward;
+      s.achieved_path.assign(r->achieved_path.data(), r->achieved_path.data() + r->achieved_path.size());
+    }
+    state_pub_.publish(s);
+    const Eigen::Vector4d pose = env_->agentPose();
+    geometry_msgs::TransformStamped tf;
+    tf.header.stamp = sim_time_;
+    tf.header.frame_id = frame_;
+    tf.child_frame_id = "agent";
+    tf.transform.translation.x = pose[0];
+    tf.transform.translation.y = pose[1];
+    tf.transform.translation.z = pose[2];
+    tf.transform.rotation.z = std::sin(pose[3] / 2);
+    tf.transform.rotation.w = std::cos(pose[3] / 2);
+    tf_.sendTransform(tf);
+    return s;
+  }
+
+  void publishMarkers() {
+    visualization_msgs::MarkerArray arr;
+    visualization_msgs::Marker goal;
+    goal.header.frame_id = frame_;
+    goal.header.stamp = sim_time_;
+    goal.ns = "goal";
+    goal.type = visualization_msgs::Marker::SPHERE;
+    goal.pose.position.x = env_->envGoal()[0];
+    goal.pose.position.y = env_->envGoal().size() > 1 ? env_->envGoal()[1] : 0.0;
+    goal.pose.orientation.w = 1.0;
+    goal.scale.x = goal.scale.y = goal.scale.z = 2 * env_->goalRadius();
+    goal.color.r = 1.0f;
+    goal.color.a = 1.0f;
+    arr.markers.push_back(goal);
+    if (const core::GridMap* map = env_->gridMap()) {
+      visualization_msgs::Marker walls = goal;
+      walls.ns = "walls";
+      walls.type = visualization_msgs::Marker::CUBE_LIST;
+      walls.pose.position.x = walls.pose.position.y = 0.0;
+      walls.scale.x = walls.scale.y = map->cellSize();
+      walls.scale.z = 0.1;
+      walls.color.r = walls.color.g = walls.color.b = 0.4f;
+      for (int cy = 0; cy < map->rows(); ++cy)
+        for (int cx = 0; cx < map->cols(); ++cx)
+          if (map->wallCell(cx, cy)) {
+            geometry_msgs::Point p;
+            p.x = (cx + 0.5) * map->cellSize();
+            p.y = (cy + 0.5) * map->cellSize();
+            walls.points.push_back(p);
+          }
+      arr.markers.push_back(walls);
+    }
+    marker_pub_.publish(arr);
+  }
+
+  std::unique_ptr<core::Env> env_;
+  core::Rng rng_;
+  std::string frame_;
+  double dt_ = 0.1;
+  bool realtime_ = false, done_ = false;
+  std::uint32_t episode_ = 0, step_ = 0;
+  core::Vector last_action_;
+  ros::Time sim_time_{0, 0};
+  std::mutex mutex_;
+  ros::Publisher state_pub_, clock_pub_, marker_pub_;
+  ros::Subscriber action_sub_;
+  ros::ServiceServer reset_srv_;
+  ros::WallTimer timer_;
+  tf2_ros::TransformBroadcaster tf_;
+};
+
+}  // namespace gcp::sim
+
+int main(int argc, char** argv) {
+  ros::init(argc, argv, "sim_node");
+  ros::NodeHandle nh, pnh("~");
+  try {
+    gcp::sim::SimRos node(nh, pnh);
+    ros::spin();
+  } catch (const std::exception& e) {
+    ROS_FATAL("sim_node: %s", e.what());
+    return 2;
+  }
+  return 0;
+}
