@@ -11,7 +11,7 @@ catkin_package()
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
   # one gtest client per launch file
-  foreach(t planner_service:planner sim_lockstep:sim_lockstep)
+  foreach(t planner_service:planner sim_lockstep:sim_lockstep execute:execute)
     string(REPLACE ":" ";" parts ${t})
     list(GET parts 0 client)
     list(GET parts 1 launch)

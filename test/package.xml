@@ -10,6 +10,7 @@
   <depend>gcp_msgs</depend>
   <depend>gcp_planner</depend>
   <depend>gcp_sim</depend>
+  <depend>gcp_agent</depend>
   <depend>roscpp</depend>
   <depend>nav_msgs</depend>
   <test_depend>rostest</test_depend>
