@@ -11,6 +11,7 @@
   <depend>gcp_planner</depend>
   <depend>gcp_sim</depend>
   <depend>gcp_agent</depend>
+  <exec_depend>gcp_launch</exec_depend>
   <depend>roscpp</depend>
   <depend>nav_msgs</depend>
   <test_depend>rostest</test_depend>

@@ -1,6 +1,7 @@
 // agent_node (mode execute): runs a trained policy through the ROS graph, without learning.
 //   ~run (string, required)     run folder written by gcp_train (config.yaml, checkpoint.bin)
 //   ~episodes (int, 1)          episodes per evaluation case
+//   ~listeners (int, 0)         wait until this many nodes subscribe to goal_switch (a recorder, a test)
 // Talks to sim_node (service reset, topics state / action) and planner_node (service plan_path), tracks
 // bg / fg with the core's GoalTracker, publishes every switch on goal_switch and, when done, a latched
 // gcp_msgs/TrainingStatus on status with the success rate over the environment's evaluation set.
@@ -55,6 +56,7 @@ class AgentRos {
     std::string run;
     if (!pnh.getParam("run", run)) throw core::UsageError("~run is required: a run folder written by gcp_train");
     pnh.param("episodes", episodes_, 1);
+    pnh.param("listeners", listeners_, 0);
     if (episodes_ < 1) throw core::UsageError("~episodes must be >= 1");
     const std::filesystem::path dir(run);
     if (!std::filesystem::exists(dir / "config.yaml")) throw core::UsageError(run + " has no config.yaml; is it a gcp_train run folder?");
@@ -71,7 +73,14 @@ class AgentRos {
   double execute() {
     ros::service::waitForService("reset");
     ros::service::waitForService("plan_path");
-    while (ros::ok() && action_pub_.getNumSubscribers() == 0) ros::WallDuration(0.05).sleep();
+    const ros::WallTime give_up = ros::WallTime::now() + ros::WallDuration(30);
+    while (ros::ok() && (action_pub_.getNumSubscribers() == 0 || static_cast<int>(switch_pub_.getNumSubscribers()) < listeners_)) {
+      if (ros::WallTime::now() > give_up)
+        throw std::runtime_error("within 30 s: " + std::to_string(action_pub_.getNumSubscribers()) + " subscribers on action (sim_node), " +
+                                 std::to_string(switch_pub_.getNumSubscribers()) + " of " + std::to_string(listeners_) + " on goal_switch");
+      ros::WallDuration(0.05).sleep();
+    }
+    if (listeners_ > 0) ros::WallDuration(1.0).sleep();  // their subscriptions to state settle too
     const core::Env& env = trainer_->evalEnv();  // the rules (goal reached, failure) of the same environment
     const core::AgentSpec& spec = trainer_->spec();
     const auto cases = env.evalCases();
@@ -119,8 +128,10 @@ class AgentRos {
     st.steps = static_cast<std::uint64_t>(step_);
     st.success_rate = static_cast<float>(rate);
     st.temperature = trainer_->sac().alpha();
+    st.goal_switches = switches_;
     status_pub_.publish(st);
-    ROS_INFO("agent_node: success_rate: %g over %d episodes (checkpoint step %ld)", rate, total, step_);
+    ROS_INFO("agent_node: success_rate: %g over %d episodes (checkpoint step %ld), %lu goal switches published", rate, total, step_,
+             static_cast<unsigned long>(switches_));
     return rate;
   }
 
@@ -157,12 +168,15 @@ class AgentRos {
     m.plan_left = static_cast<std::uint32_t>(sw.plan_left);
     m.reason = "reached";
     switch_pub_.publish(m);
+    ++switches_;
   }
 
   std::unique_ptr<core::Trainer> trainer_;
   std::unique_ptr<RosPlanner> planner_;
   long step_ = 0;
   int episodes_ = 1;
+  int listeners_ = 0;
+  std::uint64_t switches_ = 0;
   core::Rng rng_{0};
   ros::Publisher action_pub_, switch_pub_, status_pub_;
   ros::Subscriber state_sub_;

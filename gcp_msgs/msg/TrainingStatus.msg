@@ -6,3 +6,4 @@ float32 success_rate       # latest evaluation; NaN before the first
 float32 critic_loss
 float32 actor_loss
 float32 temperature
+uint64 goal_switches       # goal_switch messages published so far

@@ -47,6 +47,7 @@ TEST(Execute, ReachesTheEvaluationGoalsAndSwitchesOnlyAtReachedGoals) {
 
   const core::DubinsHallway env(core::loadEnvConfig("dubins_hallway"));
   ASSERT_GT(switches.size(), 5u);
+  EXPECT_EQ(status->goal_switches, switches.size());  // every switch the agent counted arrived
   for (const auto& g : switches) {
     const auto it = states.find({g.episode, g.step});
     ASSERT_NE(it, states.end()) << "switch at episode " << g.episode << " step " << g.step << " has no state";

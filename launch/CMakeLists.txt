@@ -1,0 +1,5 @@
+cmake_minimum_required(VERSION 3.16)
+project(gcp_launch)
+find_package(catkin REQUIRED)
+catkin_package()
+install(FILES execute.launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})

@@ -1,0 +1,25 @@
+<!-- Execute a checkpoint trained by gcp_train (or train.launch) on the environment's evaluation set:
+     sim_node in lock-step, planner_node, and agent_node without learning.
+     roslaunch gcp_launch execute.launch run:=runs/gcp2_s0 [record:=true] -->
+<launch>
+  <arg name="run" doc="run folder with config.yaml and checkpoint.bin (written by gcp_train)"/>
+  <arg name="env" default="dubins_hallway" doc="environment name; must be the one the run was trained on"/>
+  <arg name="episodes" default="1" doc="episodes per evaluation case"/>
+  <arg name="record" default="false" doc="write a rosbag of goal_switch, state and action into the run folder"/>
+  <arg name="bag" default="$(arg run)/execute.bag" doc="rosbag path when record is true"/>
+  <arg name="listeners" default="$(eval 1 if arg('record') else 0)" doc="nodes the agent waits for on goal_switch before it starts (the recorder, a test)"/>
+
+  <node pkg="gcp_planner" type="planner_node" name="planner" output="log">
+    <param name="env" value="$(arg env)"/>
+  </node>
+  <node pkg="gcp_sim" type="sim_node" name="sim" output="log">
+    <param name="env" value="$(arg env)"/>
+    <param name="mode" value="lockstep"/>
+  </node>
+  <node pkg="gcp_agent" type="agent_node" name="agent" output="screen" required="false">
+    <param name="run" value="$(arg run)"/>
+    <param name="episodes" value="$(arg episodes)"/>
+    <param name="listeners" value="$(arg listeners)"/>
+  </node>
+  <node if="$(arg record)" pkg="rosbag" type="record" name="record" args="-O $(arg bag) goal_switch state action"/>
+</launch>
