@@ -2,9 +2,6 @@ cmake_minimum_required(VERSION 3.16)
 project(gcp_agent CXX)
 
 find_package(catkin REQUIRED COMPONENTS gcp_core gcp_msgs roscpp)
-find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-find_package(OpenMP REQUIRED)
-find_package(yaml-cpp REQUIRED)
 catkin_package()
 
 add_library(gcp_cli src/cli.cpp)
@@ -19,12 +16,7 @@ foreach(tool gcp_train gcp_eval gcp_bench)
 endforeach()
 
 # the ROS node (the tools above need no ROS)
-add_executable(agent_node nodes/agent_node.cpp)
-target_include_directories(agent_node PRIVATE ${catkin_INCLUDE_DIRS})
-target_link_libraries(agent_node ${catkin_LIBRARIES} Eigen3::Eigen OpenMP::OpenMP_CXX yaml-cpp)
-target_compile_features(agent_node PRIVATE cxx_std_17)
-add_dependencies(agent_node ${catkin_EXPORTED_TARGETS})
-install(TARGETS agent_node RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+gcp_add_node(agent_node nodes/agent_node.cpp)
 
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(gcp_agent_cli_tests test/test_cli.cpp)

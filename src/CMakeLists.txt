@@ -10,6 +10,7 @@ catkin_package(
   INCLUDE_DIRS include
   LIBRARIES gcp_core
   DEPENDS EIGEN3 YAML_CPP
+  CFG_EXTRAS gcp_core-extras.cmake
 )
 
 add_library(gcp_core
