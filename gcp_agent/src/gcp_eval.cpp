@@ -94,7 +94,7 @@ int main(int argc, char** argv) {
     const long step = core::loadCheckpoint(ckpt, t.sac());
     core::Env& env = t.evalEnv();
     const auto cases = args.has("cases") ? readCases(args.get("cases"), env) : env.evalCases();
-    const int per_case = static_cast<int>(args.getLong("episodes", env.deterministic() ? 1 : cfg.eval_episodes));
+    const int per_case = static_cast<int>(args.getLong("episodes", t.episodesPerCase()));
     if (per_case < 1) throw core::UsageError("--episodes must be >= 1");
     const fs::path out = args.get("out", (run / ("eval_" + (args.has("cases") ? fs::path(args.get("cases")).stem().string() : "set"))).string());
     fs::create_directories(out);

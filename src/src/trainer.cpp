@@ -82,8 +82,7 @@ Trainer::Trainer(TrainConfig config)
 }
 
 EvalSummary Trainer::evaluateNow() {
-  const int per_case = eval_env_->deterministic() ? 1 : config_.eval_episodes;
-  return evaluate(*eval_env_, *planner_, spec_, *sac_, *inputs_, eval_env_->evalCases(), per_case, rngs_.eval);
+  return evaluate(*eval_env_, *planner_, spec_, *sac_, *inputs_, eval_env_->evalCases(), episodesPerCase(), rngs_.eval);
 }
 
 void Trainer::run(const std::string& out, std::ostream& log) {

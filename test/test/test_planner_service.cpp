@@ -90,13 +90,3 @@ TEST(PlannerNode, BatchedNextGoalsMatchSinglePlans) {
   EXPECT_FALSE(srv.response.success);
   EXPECT_NE(srv.response.message.find("inside a wall"), std::string::npos) << srv.response.message;
 }
-
-int main(int argc, char** argv) {
-  testing::InitGoogleTest(&argc, argv);
-  ros::init(argc, argv, "planner_service_test");
-  ros::AsyncSpinner spinner(1);
-  spinner.start();
-  const int rc = RUN_ALL_TESTS();
-  ros::shutdown();
-  return rc;
-}

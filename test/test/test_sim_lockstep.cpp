@@ -113,13 +113,3 @@ TEST(SimLockstep, RefusesBadResets) {
   EXPECT_TRUE(draw.response.success) << draw.response.message;
   EXPECT_EQ(draw.response.state.observation.size(), 4u);
 }
-
-int main(int argc, char** argv) {
-  testing::InitGoogleTest(&argc, argv);
-  ros::init(argc, argv, "sim_lockstep_test");
-  ros::AsyncSpinner spinner(2);
-  spinner.start();
-  const int rc = RUN_ALL_TESTS();
-  ros::shutdown();
-  return rc;
-}

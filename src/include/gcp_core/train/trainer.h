@@ -39,6 +39,8 @@ class Trainer {
   const AgentSpec& spec() const { return spec_; }
   const InputBuilder& inputs() const { return *inputs_; }
   const EpisodeBuffer& buffer() const { return *buffer_; }
+  /// Episodes per evaluation case: 1 where policy and environment are deterministic, else eval_episodes.
+  int episodesPerCase() const { return eval_env_->deterministic() ? 1 : config_.eval_episodes; }
   /// Evaluate the current policy on the environment's evaluation set.
   EvalSummary evaluateNow();
 
