@@ -22,6 +22,17 @@ std::string num(double v) {
   return buf;
 }
 
+/// Values separated by spaces, to round-trip precision (one CSV field).
+std::string floats(const Vector& v) {
+  std::string s;
+  char buf[32];
+  for (Eigen::Index i = 0; i < v.size(); ++i) {
+    std::snprintf(buf, sizeof buf, i == 0 ? "%.9g" : " %.9g", static_cast<double>(v[i]));
+    s += buf;
+  }
+  return s;
+}
+
 std::string duration(double s) {
   if (!std::isfinite(s) || s < 0) return "?";
   const long t = std::lround(s);
@@ -70,12 +81,15 @@ long loadCheckpoint(const std::string& path, Sac& sac) {
 RunRngs::RunRngs(std::uint64_t seed)
     : init(seed * 5 + 0), env(seed * 5 + 1), act(seed * 5 + 2), learn(seed * 5 + 3), eval(seed * 5 + 4) {}
 
-Trainer::Trainer(TrainConfig config)
-    : config_(std::move(config)), spec_(AgentSpec::parse(config_.agent)), rngs_(config_.seed) {
+Trainer::Trainer(TrainConfig config, std::unique_ptr<Planner> planner)
+    : config_(std::move(config)), spec_(AgentSpec::parse(config_.agent)), rngs_(config_.seed), planner_(std::move(planner)) {
   Eigen::setNbThreads(config_.threads);
   env_ = makeEnv(config_.env_config);
   eval_env_ = makeEnv(config_.env_config);
-  planner_ = makePlanner(config_.env_config, *env_);
+  if (!planner_) planner_ = makePlanner(config_.env_config, *env_);
+  if (planner_->goalDim() != env_->goalDim())
+    throw UsageError("the planner plans " + std::to_string(planner_->goalDim()) + "-D goals, " + env_->name() + " has " +
+                     std::to_string(env_->goalDim()) + "-D goals");
   inputs_ = std::make_unique<InputBuilder>(*env_, spec_.twoGoals());
   sac_ = std::make_unique<Sac>(inputs_->dim(), env_->actionDim(), config_.sac, rngs_.init);
   buffer_ = std::make_unique<EpisodeBuffer>(config_.buffer_capacity, *env_, *planner_, spec_, config_.her);
@@ -85,7 +99,7 @@ EvalSummary Trainer::evaluateNow() {
   return evaluate(*eval_env_, *planner_, spec_, *sac_, *inputs_, eval_env_->evalCases(), episodesPerCase(), rngs_.eval);
 }
 
-void Trainer::run(const std::string& out, std::ostream& log) {
+void Trainer::run(const std::string& out, std::ostream& log, const RunOptions& options) {
   fs::create_directories(out);
   {
     std::ofstream cfg(fs::path(out) / "config.yaml");
@@ -97,8 +111,19 @@ void Trainer::run(const std::string& out, std::ostream& log) {
                "steps_per_s\n";
   eval_csv << "step,success_rate,mean_time_to_goal,mean_return,episodes\n";
   const std::string ckpt = (fs::path(out) / "checkpoint.bin").string();
+  std::ofstream transitions;
+  if (options.transitions) {
+    transitions.open(fs::path(out) / "transitions.csv");
+    if (!transitions) throw UsageError("cannot write " + (fs::path(out) / "transitions.csv").string());
+    transitions << "step,episode,t,obs,achieved_goal,bg,fg,action,reward,terminal,truncated,next_achieved_goal\n";
+  }
 
-  Env& env = *env_;
+  // env_ holds the rules (goal reached, failure) whichever simulator steps
+  const Env& env = *env_;
+  LocalStepSource local(*env_, rngs_.env);
+  StepSource& source = options.source != nullptr ? *options.source : local;
+  TrainProgress progress;
+  progress.steps = config_.steps;
   GoalTracker tracker(*planner_, spec_);
   EpisodeWriter writer;
   Window w;
@@ -112,7 +137,7 @@ void Trainer::run(const std::string& out, std::ostream& log) {
 
   auto do_eval = [&](long step) {
     const EvalSummary s = evaluateNow();
-    last_success = s.success_rate;
+    last_success = progress.success_rate = s.success_rate;
     eval_csv << step << "," << num(s.success_rate) << "," << num(s.mean_time_to_goal) << "," << num(s.mean_return) << ","
              << s.episodes << "\n";
     eval_csv.flush();
@@ -121,16 +146,22 @@ void Trainer::run(const std::string& out, std::ostream& log) {
   do_eval(0);
 
   Vector input(inputs_->dim());
+  Vector obs, ag;
+  long episode = 0;
+  int t = 0;
   for (long step = 0; step < config_.steps; ++step) {
     if (need_reset) {
-      env.reset(rngs_.env);
-      tracker.reset(env.achievedGoal(), env.envGoal());
-      writer.begin(env.observation(), env.achievedGoal(), env.envGoal());
+      const EpisodeStart s0 = source.reset();
+      tracker.reset(s0.achieved_goal, s0.env_goal);
+      writer.begin(s0.obs, s0.achieved_goal, s0.env_goal);
+      obs = s0.obs;
+      ag = s0.achieved_goal;
       ep_ret = 0;
       ep_success = false;
       need_reset = false;
+      ++episode;
+      t = 0;
     }
-    const Vector obs = env.observation(), ag = env.achievedGoal();
     const Vector bg = tracker.storedBg();
     const Vector fg = spec_.twoGoals() ? tracker.fg() : bg;
     Vector action(env.actionDim());
@@ -140,23 +171,9 @@ void Trainer::run(const std::string& out, std::ostream& log) {
       inputs_->build(obs, ag, bg, fg, input);
       action = sac_->act(input, false, rngs_.act).col(0);
     }
-    const StepResult r = env.step(action);
-    const Vector next_ag = env.achievedGoal();
-    writer.add(action, bg, fg, r, next_ag);
-    ep_ret += r.reward;
-    ep_success = ep_success || (r.terminal && !env.failed(r.obs));
-    const bool done = r.terminal || r.truncated;
-    if (!done) tracker.update(env, r);
-    if (done) {
-      w.switches += tracker.switches();
-      w.len += writer.length();
-      buffer_->add(writer.finish());
-      w.ret += ep_ret;
-      w.success += ep_success ? 1 : 0;
-      ++w.episodes;
-      need_reset = true;
-    }
+    source.begin(action);
 
+    // the update sees only finished episodes, none of which this step can change
     if (step + 1 > config_.random_steps && buffer_->transitions() > 0) {
       for (int u = 0; u < config_.updates_per_step; ++u) {
         const SacBatch b = buffer_->sample(config_.sac.batch_size, *inputs_, rngs_.learn);
@@ -167,7 +184,37 @@ void Trainer::run(const std::string& out, std::ostream& log) {
         w.entropy += st.entropy;
         w.q += st.q_mean;
         ++w.updates;
+        progress.last_update = st;
       }
+    }
+
+    const StepResult r = source.finish();
+    const Vector next_ag = r.achieved_path.col(r.achieved_path.cols() - 1);
+    if (transitions.is_open()) {
+      transitions << step << "," << episode << "," << t << "," << floats(obs) << "," << floats(ag) << "," << floats(bg) << ","
+                  << floats(fg) << "," << floats(action) << "," << floats(Vector::Constant(1, r.reward)) << "," << r.terminal << ","
+                  << r.truncated << "," << floats(next_ag) << "\n";
+    }
+    writer.add(action, bg, fg, r, next_ag);
+    ++t;
+    ep_ret += r.reward;
+    ep_success = ep_success || (r.terminal && !env.failed(r.obs));
+    const bool done = r.terminal || r.truncated;
+    if (!done && tracker.update(env, r)) {
+      ++progress.goal_switches;
+      if (options.observer != nullptr) options.observer->onSwitch(tracker.lastSwitch());
+    }
+    obs = r.obs;
+    ag = next_ag;
+    if (done) {
+      ++progress.episodes;
+      w.switches += tracker.switches();
+      w.len += writer.length();
+      buffer_->add(writer.finish());
+      w.ret += ep_ret;
+      w.success += ep_success ? 1 : 0;
+      ++w.episodes;
+      need_reset = true;
     }
 
     const long done_steps = step + 1;
@@ -180,11 +227,14 @@ void Trainer::run(const std::string& out, std::ostream& log) {
       w = Window{};
     }
     if (done_steps % config_.eval_every == 0) do_eval(done_steps);
+    progress.step = done_steps;
+    progress.steps_per_second = done_steps / elapsed();
+    if (options.observer != nullptr) options.observer->onStep(progress);
     const auto now = std::chrono::steady_clock::now();
     if (std::chrono::duration<double>(now - last_print).count() >= config_.progress_seconds || done_steps == config_.steps) {
       last_print = now;
       const double rate = done_steps / elapsed();
-      log << "[gcp_train] step " << done_steps << "/" << config_.steps << " (" << std::fixed << std::setprecision(1)
+      log << "[" << options.log_prefix << "] step " << done_steps << "/" << config_.steps << " (" << std::fixed << std::setprecision(1)
           << 100.0 * done_steps / config_.steps << "%) | " << std::setprecision(0) << rate << " steps/s | ETA "
           << duration((config_.steps - done_steps) / rate) << " | success " << std::setprecision(2) << last_success
           << std::defaultfloat << std::endl;

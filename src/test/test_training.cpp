@@ -6,6 +6,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "gcp_core/env/registry.h"
 #include "gcp_core/train/trainer.h"
 
 using namespace gcp::core;
@@ -77,4 +78,78 @@ TEST(Training, CheckpointReproducesTheLastEvaluation) {
   expect << "1500," << s.success_rate << ",";
   EXPECT_EQ(last.rfind(expect.str(), 0), 0u) << last;
   fs::remove_all(d);
+}
+
+namespace {
+/// A simulator apart from the trainer: its own Env and its own copy of the env stream, stepped only
+/// when the trainer collects the result (as sim_node is, while the trainer updates).
+class DeferredSource : public StepSource {
+ public:
+  explicit DeferredSource(const TrainConfig& c) : env_(makeEnv(c.env_config)), rng_(RunRngs(c.seed).env) {}
+  EpisodeStart reset() override {
+    env_->reset(rng_);
+    return {env_->observation(), env_->achievedGoal(), env_->envGoal()};
+  }
+  void begin(const Vector& a) override { action_ = a; }
+  StepResult finish() override {
+    ++steps;
+    return env_->step(action_);
+  }
+  long steps = 0;
+
+ private:
+  std::unique_ptr<Env> env_;
+  Rng rng_;
+  Vector action_;
+};
+
+struct Counter : TrainObserver {
+  void onStep(const TrainProgress& p) override {
+    ++calls;
+    last = p;
+  }
+  void onSwitch(const GoalSwitch& sw) override {
+    ++switches;
+    plan_left_ok = plan_left_ok && sw.plan_left >= 1;
+  }
+  long calls = 0, switches = 0;
+  bool plan_left_ok = true;
+  TrainProgress last;
+};
+}  // namespace
+
+// The seam sim_node trains through: an external simulator gives the run the in-process trainer gives.
+TEST(Training, ExternalStepSourceGivesTheSameRunAndTransitions) {
+  const fs::path a = tmpdir("local"), b = tmpdir("external");
+  std::ostringstream log;
+  RunOptions with_transitions;
+  with_transitions.transitions = true;
+  Trainer(tiny("gcp2", 6)).run(a.string(), log, with_transitions);
+
+  const TrainConfig cfg = tiny("gcp2", 6);
+  DeferredSource sim(cfg);
+  Counter obs;
+  RunOptions opt;
+  opt.source = &sim;
+  opt.observer = &obs;
+  opt.transitions = true;
+  opt.log_prefix = "agent_node";
+  Trainer(cfg).run(b.string(), log, opt);
+
+  const std::string ta = slurp(a / "transitions.csv");
+  EXPECT_EQ(std::count(ta.begin(), ta.end(), '\n'), 1 + 1500);  // header + one row per step
+  EXPECT_EQ(ta, slurp(b / "transitions.csv"));
+  EXPECT_EQ(slurp(a / "eval.csv"), slurp(b / "eval.csv"));
+  EXPECT_EQ(sim.steps, 1500);
+  EXPECT_EQ(obs.calls, 1500);
+  EXPECT_EQ(obs.last.step, 1500);
+  EXPECT_GT(obs.switches, 0);
+  EXPECT_EQ(obs.switches, obs.last.goal_switches);
+  EXPECT_TRUE(obs.plan_left_ok);
+  EXPECT_GT(obs.last.episodes, 1500 / 50 - 1);
+  EXPECT_NE(log.str().find("[agent_node] step 1500/1500"), std::string::npos);
+  // train.csv: header and one row per 1000 steps
+  const std::string tr = slurp(b / "train.csv");
+  EXPECT_EQ(std::count(tr.begin(), tr.end(), '\n'), 2);
+  for (const auto& d : {a, b}) fs::remove_all(d);
 }

@@ -10,6 +10,7 @@
 #include "gcp_core/replay/episode_buffer.h"
 #include "gcp_core/sac/sac.h"
 #include "gcp_core/train/evaluator.h"
+#include "gcp_core/train/step_source.h"
 #include "gcp_core/train/train_config.h"
 
 namespace gcp::core {
@@ -24,13 +25,24 @@ struct RunRngs {
   Rng init, env, act, learn, eval;
 };
 
+/// How a training run is driven and what it writes besides its logs.
+struct RunOptions {
+  StepSource* source = nullptr;      ///< where steps come from; nullptr: the trainer's own Env
+  TrainObserver* observer = nullptr;  ///< told about every step and goal switch
+  std::string log_prefix = "gcp_train";
+  bool transitions = false;  ///< also write transitions.csv: every stored step, floats to round-trip precision
+};
+
 /// One training run of Algorithm 1: act with the goal tracker, store whole episodes, one SAC update per
 /// step after the random phase, periodic evaluation, CSV logs and checkpoints in a run folder.
+/// Each step's update uses the episodes finished before that step, so it can run while the step is
+/// being simulated (see StepSource).
 class Trainer {
  public:
-  explicit Trainer(TrainConfig config);
+  /// `planner`: the planner of the acting-time tracker and of HER's bg' (nullptr: the environment's own).
+  explicit Trainer(TrainConfig config, std::unique_ptr<Planner> planner = nullptr);
   /// Train config.steps environment steps, writing out/config.yaml, train.csv, eval.csv, checkpoint.bin.
-  void run(const std::string& out, std::ostream& log);
+  void run(const std::string& out, std::ostream& log, const RunOptions& options = {});
 
   const TrainConfig& config() const { return config_; }
   Sac& sac() { return *sac_; }

@@ -1,0 +1,64 @@
+#pragma once
+#include <cmath>
+
+#include "gcp_core/agent/goal_tracker.h"
+#include "gcp_core/env/env.h"
+#include "gcp_core/sac/sac.h"
+
+namespace gcp::core {
+
+/// The first state of a training episode, as the simulator reports it.
+struct EpisodeStart {
+  Vector obs, achieved_goal, env_goal;
+};
+
+/// Where a trainer's environment steps come from: its own Env in process, or a simulator in another
+/// process (sim_node). The trainer calls begin(a), runs its gradient update, then finish(): the update
+/// overlaps the simulator's step wherever the two run apart.
+class StepSource {
+ public:
+  virtual ~StepSource() = default;
+  /// Start a training episode: start and goal drawn from the environment's training distribution.
+  virtual EpisodeStart reset() = 0;
+  /// Hand the action of the current state to the simulator.
+  virtual void begin(const Vector& action) = 0;
+  /// The result of the step begun last.
+  virtual StepResult finish() = 0;
+};
+
+/// Steps an Env in the calling thread, drawing training episodes from `rng` (what gcp_train uses).
+class LocalStepSource : public StepSource {
+ public:
+  LocalStepSource(Env& env, Rng& rng) : env_(env), rng_(rng) {}
+  EpisodeStart reset() override {
+    env_.reset(rng_);
+    return {env_.observation(), env_.achievedGoal(), env_.envGoal()};
+  }
+  void begin(const Vector& action) override { result_ = env_.step(action); }
+  StepResult finish() override { return std::move(result_); }
+
+ private:
+  Env& env_;
+  Rng& rng_;
+  StepResult result_;
+};
+
+/// What a training run has done so far, reported after every step.
+struct TrainProgress {
+  long step = 0, steps = 0, episodes = 0, goal_switches = 0;
+  double steps_per_second = 0;
+  double success_rate = std::nan("");  ///< latest evaluation; NaN before the first
+  SacStats last_update;                ///< figures of the latest gradient update (zeros before the first)
+};
+
+/// Hooks into a training run, for a node that publishes what happens (goal switches, status).
+class TrainObserver {
+ public:
+  virtual ~TrainObserver() = default;
+  /// After every environment step (and its update).
+  virtual void onStep(const TrainProgress& /*progress*/) {}
+  /// A bg switch caused by the state that the step just produced.
+  virtual void onSwitch(const GoalSwitch& /*sw*/) {}
+};
+
+}  // namespace gcp::core
