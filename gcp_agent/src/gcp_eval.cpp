@@ -12,58 +12,6 @@
 namespace {
 using namespace gcp;
 
-std::vector<std::string> splitCsv(const std::string& line) {
-  std::vector<std::string> out;
-  std::string cur;
-  bool quoted = false;
-  for (char c : line) {
-    if (c == '"') {
-      quoted = !quoted;
-    } else if (c == ',' && !quoted) {
-      out.push_back(cur);
-      cur.clear();
-    } else if (c != '\r') {
-      cur += c;
-    }
-  }
-  out.push_back(cur);
-  return out;
-}
-
-std::vector<core::EvalCase> readCases(const std::string& path, const core::Env& env) {
-  std::ifstream in(path);
-  if (!in) throw core::UsageError("cannot read case file " + path);
-  std::string line;
-  if (!std::getline(in, line)) throw core::UsageError(path + " is empty; expected a header with columns start and goal");
-  const auto header = splitCsv(line);
-  int is = -1, ig = -1;
-  for (std::size_t i = 0; i < header.size(); ++i) {
-    std::string h = header[i];
-    h.erase(0, h.find_first_not_of(' '));
-    h.erase(h.find_last_not_of(' ') + 1);
-    if (h == "start") is = static_cast<int>(i);
-    if (h == "goal") ig = static_cast<int>(i);
-  }
-  if (is < 0 || ig < 0) throw core::UsageError(path + ": header must name the columns start and goal, got '" + line + "'");
-  std::vector<core::EvalCase> cases;
-  for (int row = 2; std::getline(in, line); ++row) {
-    if (line.find_first_not_of(" \r") == std::string::npos) continue;
-    const auto f = splitCsv(line);
-    const std::string where = path + " line " + std::to_string(row);
-    if (static_cast<int>(f.size()) <= std::max(is, ig)) throw core::UsageError(where + ": expected " + std::to_string(header.size()) + " columns");
-    core::EvalCase c{core::parseVector(f[is], where + " start"), core::parseVector(f[ig], where + " goal")};
-    if (c.start.size() != env.startDim())
-      throw core::UsageError(where + ": start has " + std::to_string(c.start.size()) + " values, " + env.name() + " expects " +
-                             std::to_string(env.startDim()) + " (" + env.startConvention() + ")");
-    if (c.goal.size() != env.goalDim())
-      throw core::UsageError(where + ": goal has " + std::to_string(c.goal.size()) + " values, " + env.name() + " expects " +
-                             std::to_string(env.goalDim()));
-    cases.push_back(c);
-  }
-  if (cases.empty()) throw core::UsageError(path + " has no cases");
-  return cases;
-}
-
 std::string vec(const Eigen::Ref<const core::Vector>& v) {
   std::ostringstream s;
   for (Eigen::Index i = 0; i < v.size(); ++i) s << (i ? " " : "") << v[i];
@@ -93,7 +41,7 @@ int main(int argc, char** argv) {
     const std::string ckpt = args.get("checkpoint", (run / "checkpoint.bin").string());
     const long step = core::loadCheckpoint(ckpt, t.sac());
     core::Env& env = t.evalEnv();
-    const auto cases = args.has("cases") ? readCases(args.get("cases"), env) : env.evalCases();
+    const auto cases = args.has("cases") ? core::readCases(args.get("cases"), env) : env.evalCases();
     const int per_case = static_cast<int>(args.getLong("episodes", t.episodesPerCase()));
     if (per_case < 1) throw core::UsageError("--episodes must be >= 1");
     const fs::path out = args.get("out", (run / ("eval_" + (args.has("cases") ? fs::path(args.get("cases")).stem().string() : "set"))).string());

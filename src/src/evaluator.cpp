@@ -1,23 +1,46 @@
 #include "gcp_core/train/evaluator.h"
 
 #include <cmath>
+#include <fstream>
 #include <limits>
 
 #include "gcp_core/agent/goal_tracker.h"
+#include "gcp_core/util/yaml_util.h"
 
 namespace gcp::core {
+namespace {
+std::vector<std::string> splitCsv(const std::string& line) {
+  std::vector<std::string> out;
+  std::string cur;
+  bool quoted = false;
+  for (char c : line) {
+    if (c == '"') {
+      quoted = !quoted;
+    } else if (c == ',' && !quoted) {
+      out.push_back(cur);
+      cur.clear();
+    } else if (c != '\r') {
+      cur += c;
+    }
+  }
+  out.push_back(cur);
+  return out;
+}
 
-EpisodeOutcome runEpisode(Env& env, const Planner& planner, const AgentSpec& spec, Sac& sac, const InputBuilder& inputs,
-                          const EvalCase& c, Rng& rng, bool record) {
+}  // namespace
+
+
+EpisodeOutcome runEpisode(StepSource& source, const Env& rules, const Planner& planner, const AgentSpec& spec, Sac& sac,
+                          const InputBuilder& inputs, const EvalCase& c, Rng& rng, bool record, TrainObserver* observer) {
   EpisodeOutcome o;
-  env.resetTo(c.start, c.goal);
+  const EpisodeStart s0 = source.resetTo(c);
   GoalTracker tracker(planner, spec);
-  tracker.reset(env.achievedGoal(), env.envGoal());
+  tracker.reset(s0.achieved_goal, s0.env_goal);
+  Vector obs = s0.obs, ag = s0.achieved_goal;
   std::vector<Vector> cols;
   Vector input(inputs.dim());
   bool failed = false;
-  for (int t = 0; t < env.maxEpisodeSteps(); ++t) {
-    const Vector obs = env.observation(), ag = env.achievedGoal();
+  for (int t = 0; t < rules.maxEpisodeSteps(); ++t) {
     const Vector bg = spec.twoGoals() ? tracker.bg() : tracker.goal();
     const Vector fg = spec.twoGoals() ? tracker.fg() : bg;
     inputs.build(obs, ag, bg, fg, input);
@@ -27,13 +50,19 @@ EpisodeOutcome runEpisode(Env& env, const Planner& planner, const AgentSpec& spe
       col << obs, bg, fg, a;
       cols.push_back(col);
     }
-    const StepResult r = env.step(a);
+    source.begin(a);
+    const StepResult r = source.finish();
     o.ret += r.reward;
     ++o.steps;
-    if (o.time_to_goal < 0 && env.reached(r.achieved_path, env.envGoal())) o.time_to_goal = t + 1;
-    failed = failed || env.failed(r.obs);
+    if (o.time_to_goal < 0 && rules.reached(r.achieved_path, s0.env_goal)) o.time_to_goal = t + 1;
+    failed = failed || rules.failed(r.obs);
     if (r.terminal || r.truncated) break;
-    if (tracker.update(env, r)) ++o.switches;
+    obs = r.obs;
+    ag = r.achieved_path.col(r.achieved_path.cols() - 1);
+    if (tracker.update(rules, r)) {
+      ++o.switches;
+      if (observer != nullptr) observer->onSwitch(tracker.lastSwitch());
+    }
   }
   o.success = o.time_to_goal > 0 && !failed;
   if (record && !cols.empty()) {
@@ -41,6 +70,12 @@ EpisodeOutcome runEpisode(Env& env, const Planner& planner, const AgentSpec& spe
     for (std::size_t i = 0; i < cols.size(); ++i) o.trajectory.col(static_cast<Eigen::Index>(i)) = cols[i];
   }
   return o;
+}
+
+EpisodeOutcome runEpisode(Env& env, const Planner& planner, const AgentSpec& spec, Sac& sac, const InputBuilder& inputs,
+                          const EvalCase& c, Rng& rng, bool record) {
+  LocalStepSource local(env, rng);  // never draws: every episode starts from the case
+  return runEpisode(local, env, planner, spec, sac, inputs, c, rng, record);
 }
 
 EvalSummary evaluate(Env& env, const Planner& planner, const AgentSpec& spec, Sac& sac, const InputBuilder& inputs,
@@ -66,6 +101,40 @@ EvalSummary evaluate(Env& env, const Planner& planner, const AgentSpec& spec, Sa
   }
   s.mean_time_to_goal = ok > 0 ? ttg / ok : std::numeric_limits<double>::quiet_NaN();
   return s;
+}
+
+std::vector<EvalCase> readCases(const std::string& path, const Env& env) {
+  std::ifstream in(path);
+  if (!in) throw UsageError("cannot read case file " + path);
+  std::string line;
+  if (!std::getline(in, line)) throw UsageError(path + " is empty; expected a header with columns start and goal");
+  const auto header = splitCsv(line);
+  int is = -1, ig = -1;
+  for (std::size_t i = 0; i < header.size(); ++i) {
+    std::string h = header[i];
+    h.erase(0, h.find_first_not_of(' '));
+    h.erase(h.find_last_not_of(' ') + 1);
+    if (h == "start") is = static_cast<int>(i);
+    if (h == "goal") ig = static_cast<int>(i);
+  }
+  if (is < 0 || ig < 0) throw UsageError(path + ": header must name the columns start and goal, got '" + line + "'");
+  std::vector<EvalCase> cases;
+  for (int row = 2; std::getline(in, line); ++row) {
+    if (line.find_first_not_of(" \r") == std::string::npos) continue;
+    const auto f = splitCsv(line);
+    const std::string where = path + " line " + std::to_string(row);
+    if (static_cast<int>(f.size()) <= std::max(is, ig)) throw UsageError(where + ": expected " + std::to_string(header.size()) + " columns");
+    EvalCase c{parseVector(f[is], where + " start"), parseVector(f[ig], where + " goal")};
+    if (c.start.size() != env.startDim())
+      throw UsageError(where + ": start has " + std::to_string(c.start.size()) + " values, " + env.name() + " expects " +
+                             std::to_string(env.startDim()) + " (" + env.startConvention() + ")");
+    if (c.goal.size() != env.goalDim())
+      throw UsageError(where + ": goal has " + std::to_string(c.goal.size()) + " values, " + env.name() + " expects " +
+                             std::to_string(env.goalDim()));
+    cases.push_back(c);
+  }
+  if (cases.empty()) throw UsageError(path + " has no cases");
+  return cases;
 }
 
 }  // namespace gcp::core

@@ -90,6 +90,10 @@ class DeferredSource : public StepSource {
     env_->reset(rng_);
     return {env_->observation(), env_->achievedGoal(), env_->envGoal()};
   }
+  EpisodeStart resetTo(const EvalCase& c) override {
+    env_->resetTo(c.start, c.goal);
+    return {env_->observation(), env_->achievedGoal(), env_->envGoal()};
+  }
   void begin(const Vector& a) override { action_ = a; }
   StepResult finish() override {
     ++steps;

@@ -1,4 +1,5 @@
 #pragma once
+#include <string>
 #include <vector>
 
 #include "gcp_core/agent/agent_spec.h"
@@ -6,6 +7,7 @@
 #include "gcp_core/env/env.h"
 #include "gcp_core/planner/planner.h"
 #include "gcp_core/sac/sac.h"
+#include "gcp_core/train/step_source.h"
 
 namespace gcp::core {
 
@@ -25,12 +27,20 @@ struct EvalSummary {
   int episodes = 0;
 };
 
-/// Run one episode from a case with the deterministic policy (tanh of the mean).
+/// Run one episode from a case with the deterministic policy (tanh of the mean), stepping through `source`;
+/// `rules` (the same environment) judges goals and failures. The observer hears of every goal switch.
+EpisodeOutcome runEpisode(StepSource& source, const Env& rules, const Planner& planner, const AgentSpec& spec, Sac& sac,
+                          const InputBuilder& inputs, const EvalCase& c, Rng& rng, bool record, TrainObserver* observer = nullptr);
+/// The same, stepping `env` in process.
 EpisodeOutcome runEpisode(Env& env, const Planner& planner, const AgentSpec& spec, Sac& sac, const InputBuilder& inputs,
                           const EvalCase& c, Rng& rng, bool record);
 /// Success rate, mean time to goal (successful episodes; NaN if none) and mean return over cases.
 EvalSummary evaluate(Env& env, const Planner& planner, const AgentSpec& spec, Sac& sac, const InputBuilder& inputs,
                      const std::vector<EvalCase>& cases, int episodes_per_case, Rng& rng,
                      std::vector<EpisodeOutcome>* outcomes = nullptr, bool record = false);
+
+/// Cases from a CSV with columns start and goal (values separated by spaces), checked against the environment's
+/// start and goal sizes; throws UsageError naming the file and line of a bad row.
+std::vector<EvalCase> readCases(const std::string& path, const Env& env);
 
 }  // namespace gcp::core

@@ -20,6 +20,8 @@ class StepSource {
   virtual ~StepSource() = default;
   /// Start a training episode: start and goal drawn from the environment's training distribution.
   virtual EpisodeStart reset() = 0;
+  /// Start an episode from a given start and goal (an evaluation case); throws UsageError if either is invalid.
+  virtual EpisodeStart resetTo(const EvalCase& c) = 0;
   /// Hand the action of the current state to the simulator.
   virtual void begin(const Vector& action) = 0;
   /// The result of the step begun last.
@@ -32,10 +34,15 @@ class LocalStepSource : public StepSource {
   LocalStepSource(Env& env, Rng& rng) : env_(env), rng_(rng) {}
   EpisodeStart reset() override {
     env_.reset(rng_);
-    return {env_.observation(), env_.achievedGoal(), env_.envGoal()};
+    return current();
+  }
+  EpisodeStart resetTo(const EvalCase& c) override {
+    env_.resetTo(c.start, c.goal);
+    return current();
   }
   void begin(const Vector& action) override { result_ = env_.step(action); }
   StepResult finish() override { return std::move(result_); }
+  EpisodeStart current() const { return {env_.observation(), env_.achievedGoal(), env_.envGoal()}; }
 
  private:
   Env& env_;
