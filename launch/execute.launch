@@ -4,9 +4,13 @@
 <launch>
   <arg name="run" doc="run folder with config.yaml and checkpoint.bin (written by gcp_train)"/>
   <arg name="env" default="dubins_hallway" doc="environment name; must be the one the run was trained on"/>
-  <arg name="episodes" default="1" doc="episodes per evaluation case"/>
+  <arg name="episodes" default="1" doc="episodes per case"/>
+  <arg name="cases" default="" doc="CSV of cases with columns start and goal (empty: the environment's evaluation set)"/>
+  <arg name="planner" default="service" doc="service: plans from planner_node; local: the same planner inside agent_node"/>
   <arg name="record" default="false" doc="write a rosbag of goal_switch, state and action into the run folder"/>
   <arg name="bag" default="$(arg run)/execute.bag" doc="rosbag path when record is true"/>
+  <arg name="rviz" default="false" doc="open rviz with the map, agent frame, plan and goal (Debian package rviz)"/>
+  <arg name="required" default="true" doc="end the launch when the agent finishes (false keeps the graph up, as tests need)"/>
   <arg name="listeners" default="$(eval 1 if arg('record') else 0)" doc="nodes the agent waits for on goal_switch before it starts (the recorder, a test)"/>
 
   <node pkg="gcp_planner" type="planner_node" name="planner" output="log">
@@ -16,10 +20,15 @@
     <param name="env" value="$(arg env)"/>
     <param name="mode" value="lockstep"/>
   </node>
-  <node pkg="gcp_agent" type="agent_node" name="agent" output="screen" required="false">
+  <node pkg="gcp_agent" type="agent_node" name="agent" output="screen" required="$(arg required)">
+    <param name="mode" value="execute"/>
     <param name="run" value="$(arg run)"/>
     <param name="episodes" value="$(arg episodes)"/>
+    <param name="cases" value="$(arg cases)"/>
+    <param name="planner" value="$(arg planner)"/>
     <param name="listeners" value="$(arg listeners)"/>
+    <param name="linger" value="$(eval not arg('required'))"/>
   </node>
   <node if="$(arg record)" pkg="rosbag" type="record" name="record" args="-O $(arg bag) goal_switch state action"/>
+  <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(find gcp_launch)/rviz/gcp.rviz"/>
 </launch>

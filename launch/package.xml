@@ -10,4 +10,5 @@
   <exec_depend>gcp_planner</exec_depend>
   <exec_depend>gcp_sim</exec_depend>
   <exec_depend>rosbag</exec_depend>
+  <exec_depend>rviz</exec_depend>
 </package>

@@ -1,10 +1,22 @@
-// agent_node (mode execute): runs a trained policy through the ROS graph, without learning.
-//   ~run (string, required)     run folder written by gcp_train (config.yaml, checkpoint.bin)
-//   ~episodes (int, 1)          episodes per evaluation case
-//   ~listeners (int, 0)         wait until this many nodes subscribe to goal_switch (a recorder, a test)
-// Talks to sim_node (service reset, topics state / action) and planner_node (service plan_path), tracks
-// bg / fg with the core's GoalTracker, publishes every switch on goal_switch and, when done, a latched
-// gcp_msgs/TrainingStatus on status with the success rate over the environment's evaluation set.
+// agent_node: trains (~mode train) or runs (~mode execute) a GCP-N policy through the ROS graph: steps come
+// from sim_node (service reset, topics state / action, lock-step mode), plans from planner_node (services
+// plan_path, next_goals). The learning is gcp_core's Trainer, the episode loop gcp_core's runEpisode.
+//   ~mode (string, execute)      train | execute
+//   ~planner (string, service)   service: plans from planner_node; local: the core planner in this process
+//   ~listeners (int, 0)          wait until this many nodes subscribe to goal_switch (a recorder, a test)
+//   ~linger (bool, false)        stay up when done, keeping the latched status (tests); else exit
+//  train (writes the run folder gcp_train writes):
+//   ~out (string, required)      run folder
+//   ~env (string, dubins_hallway), ~agent (string, gcp2), ~seed (int, 0): as gcp_train; sim_node's ~seed must match
+//   ~steps, ~random_steps, ~eval_every, ~threads (int): override the environment YAML's defaults
+//   ~config (string)             YAML file of overrides, keys as in config.yaml (gcp_train --config)
+//   ~transitions (bool, false)   also write transitions.csv (every stored step)
+//  execute:
+//   ~run (string, required)      run folder (config.yaml, checkpoint.bin) of gcp_train or of mode train
+//   ~episodes (int, 1)           episodes per case
+//   ~cases (string)              CSV of cases with columns start and goal (default: the evaluation set)
+// Publishes every bg switch on goal_switch, gcp_msgs/TrainingStatus on status at 1 Hz (latched; the last
+// one when done), and logs progress.
 #include <gcp_msgs/Action.h>
 #include <gcp_msgs/GoalSwitch.h>
 #include <gcp_msgs/NextGoals.h>
@@ -18,172 +30,345 @@
 #include <deque>
 #include <filesystem>
 #include <mutex>
+#include <sstream>
 
-#include "gcp_core/agent/goal_tracker.h"
+#include "gcp_core/env/registry.h"
 #include "gcp_core/train/trainer.h"
 #include "gcp_core/util/yaml_util.h"
 
 namespace gcp::agent {
+namespace {
+core::Vector vec(const std::vector<float>& v) { return Eigen::Map<const core::Vector>(v.data(), static_cast<Eigen::Index>(v.size())); }
+std::vector<float> floats(const Eigen::Ref<const core::Matrix>& m) { return {m.data(), m.data() + m.size()}; }
+}  // namespace
 
 /// A core Planner whose answers come from planner_node's services.
 class RosPlanner : public core::Planner {
  public:
-  explicit RosPlanner(int goal_dim) : goal_dim_(goal_dim) {}
+  RosPlanner(ros::NodeHandle& nh, int goal_dim)
+      : goal_dim_(goal_dim), plan_(nh.serviceClient<gcp_msgs::PlanPath>("plan_path", true)),
+        next_(nh.serviceClient<gcp_msgs::NextGoals>("next_goals", true)) {}
   int goalDim() const override { return goal_dim_; }
+
   core::PlanResult plan(const Eigen::Ref<const core::Vector>& from, const Eigen::Ref<const core::Vector>& goal) const override {
     gcp_msgs::PlanPath srv;
-    srv.request.achieved_goal.assign(from.data(), from.data() + from.size());
-    srv.request.final_goal.assign(goal.data(), goal.data() + goal.size());
+    srv.request.achieved_goal = floats(from);
+    srv.request.final_goal = floats(goal);
     core::PlanResult r;
-    if (!ros::service::call("plan_path", srv)) {
+    if (!call(plan_, srv, "plan_path")) {
       r.message = "plan_path service call failed (is planner_node running?)";
       return r;
     }
     r.ok = srv.response.success;
     r.message = srv.response.message;
-    if (r.ok) r.goals = Eigen::Map<const core::Matrix>(srv.response.goals.data(), goal_dim_, static_cast<Eigen::Index>(srv.response.goals.size()) / goal_dim_);
+    if (r.ok)
+      r.goals = Eigen::Map<const core::Matrix>(srv.response.goals.data(), goal_dim_, static_cast<Eigen::Index>(srv.response.goals.size()) / goal_dim_);
     return r;
   }
 
+  core::Matrix firstGoals(const core::Matrix& from, const core::Matrix& final_goals) const override {
+    gcp_msgs::NextGoals srv;
+    srv.request.goal_dim = static_cast<std::uint32_t>(goal_dim_);
+    srv.request.achieved_goals = floats(from);
+    srv.request.final_goals = floats(final_goals);
+    if (!call(next_, srv, "next_goals")) throw std::runtime_error("next_goals service call failed (is planner_node running?)");
+    if (!srv.response.success) throw std::runtime_error("planner_node refused a batch: " + srv.response.message);
+    if (srv.response.first_goals.size() != static_cast<std::size_t>(from.size()))
+      throw std::runtime_error("next_goals answered " + std::to_string(srv.response.first_goals.size()) + " values for " +
+                               std::to_string(from.cols()) + " queries");
+    return Eigen::Map<const core::Matrix>(srv.response.first_goals.data(), goal_dim_, from.cols());
+  }
+
  private:
+  /// Persistent clients (one connection per service); reconnect once if planner_node was restarted.
+  template <class Srv>
+  static bool call(ros::ServiceClient& client, Srv& srv, const char* name) {
+    if (client.isValid() && client.call(srv)) return true;
+    ros::NodeHandle nh;
+    client = nh.serviceClient<Srv>(name, true);
+    return client.waitForExistence(ros::Duration(5.0)) && client.call(srv);
+  }
   int goal_dim_;
+  mutable ros::ServiceClient plan_, next_;
 };
 
-/// Execute-mode agent: the loop of core::runEpisode with the simulator and planner behind ROS.
-class AgentRos {
+/// sim_node as a core StepSource: reset over the service, actions and states over the topics (lock-step).
+class RosSim : public core::StepSource {
  public:
-  AgentRos(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
-    std::string run;
-    if (!pnh.getParam("run", run)) throw core::UsageError("~run is required: a run folder written by gcp_train");
-    pnh.param("episodes", episodes_, 1);
-    pnh.param("listeners", listeners_, 0);
-    if (episodes_ < 1) throw core::UsageError("~episodes must be >= 1");
-    const std::filesystem::path dir(run);
-    if (!std::filesystem::exists(dir / "config.yaml")) throw core::UsageError(run + " has no config.yaml; is it a gcp_train run folder?");
-    trainer_ = std::make_unique<core::Trainer>(core::TrainConfig::fromYaml(core::loadYamlFile((dir / "config.yaml").string())));
-    step_ = core::loadCheckpoint((dir / "checkpoint.bin").string(), trainer_->sac());
-    planner_ = std::make_unique<RosPlanner>(trainer_->evalEnv().goalDim());
+  RosSim(ros::NodeHandle& nh, const core::Env& rules) : rules_(rules) {
     action_pub_ = nh.advertise<gcp_msgs::Action>("action", 10);
-    switch_pub_ = nh.advertise<gcp_msgs::GoalSwitch>("goal_switch", 100);
-    status_pub_ = nh.advertise<gcp_msgs::TrainingStatus>("status", 1, true);
-    state_sub_ = nh.subscribe("state", 100, &AgentRos::onState, this);
+    state_sub_ = nh.subscribe("state", 100, &RosSim::onState, this, ros::TransportHints().tcpNoDelay());
+    reset_ = nh.serviceClient<gcp_msgs::Reset>("reset", true);
   }
 
-  /// Run every evaluation case; returns the success rate.
-  double execute() {
-    ros::service::waitForService("reset");
-    ros::service::waitForService("plan_path");
-    const ros::WallTime give_up = ros::WallTime::now() + ros::WallDuration(30);
-    while (ros::ok() && (action_pub_.getNumSubscribers() == 0 || static_cast<int>(switch_pub_.getNumSubscribers()) < listeners_)) {
+  /// Wait until sim_node serves reset and both topics are connected.
+  void connect(double seconds) {
+    const ros::WallTime give_up = ros::WallTime::now() + ros::WallDuration(seconds);
+    while (ros::ok() && (!reset_.exists() || action_pub_.getNumSubscribers() == 0 || state_sub_.getNumPublishers() == 0)) {
       if (ros::WallTime::now() > give_up)
-        throw std::runtime_error("within 30 s: " + std::to_string(action_pub_.getNumSubscribers()) + " subscribers on action (sim_node), " +
-                                 std::to_string(switch_pub_.getNumSubscribers()) + " of " + std::to_string(listeners_) + " on goal_switch");
+        throw std::runtime_error("sim_node not connected within " + std::to_string(static_cast<int>(seconds)) +
+                                 " s (reset service, state and action topics): is it running, in lockstep mode?");
       ros::WallDuration(0.05).sleep();
     }
-    if (listeners_ > 0) ros::WallDuration(1.0).sleep();  // their subscriptions to state settle too
-    const core::Env& env = trainer_->evalEnv();  // the rules (goal reached, failure) of the same environment
-    const core::AgentSpec& spec = trainer_->spec();
-    const auto cases = env.evalCases();
-    int ok = 0, total = 0;
-    for (std::size_t ci = 0; ci < cases.size(); ++ci)
-      for (int k = 0; k < episodes_ && ros::ok(); ++k) {
-        gcp_msgs::Reset reset;
-        reset.request.use_eval_case = true;
-        reset.request.eval_case = static_cast<std::uint32_t>(ci);
-        if (!ros::service::call("reset", reset) || !reset.response.success)
-          throw std::runtime_error("sim reset failed: " + reset.response.message);
-        gcp_msgs::State s = reset.response.state;
-        core::GoalTracker tracker(*planner_, spec);
-        tracker.reset(vec(s.achieved_goal), vec(s.env_goal));
-        bool reached = false, failed = false;
-        while (ros::ok()) {
-          const core::Vector obs = vec(s.observation), ag = vec(s.achieved_goal);
-          const core::Vector bg = spec.twoGoals() ? tracker.bg() : tracker.goal();
-          const core::Vector fg = spec.twoGoals() ? tracker.fg() : bg;
-          const core::Vector a = trainer_->sac().act(trainer_->inputs().build(obs, ag, bg, fg), true, rng_).col(0);
-          gcp_msgs::Action msg;
-          msg.episode = s.episode;
-          msg.step = s.step;
-          msg.values.assign(a.data(), a.data() + a.size());
-          action_pub_.publish(msg);
-          s = next(s.episode, s.step + 1);
-          core::StepResult r;
-          r.obs = vec(s.observation);
-          r.achieved_path = Eigen::Map<const core::Matrix>(s.achieved_path.data(), env.goalDim(),
-                                                           static_cast<Eigen::Index>(s.achieved_path.size()) / env.goalDim());
-          r.terminal = s.terminal;
-          r.truncated = s.truncated;
-          reached = reached || env.reached(r.achieved_path, vec(s.env_goal));
-          failed = failed || env.failed(r.obs);
-          if (s.terminal || s.truncated) break;
-          if (tracker.update(env, r)) publishSwitch(s, tracker);
-        }
-        ++total;
-        ok += reached && !failed;
-        ROS_INFO("agent_node: case %zu episode %d: %s", ci, k, reached && !failed ? "reached" : "missed");
-      }
-    const double rate = total > 0 ? static_cast<double>(ok) / total : 0.0;
-    gcp_msgs::TrainingStatus st;
-    st.header.stamp = ros::Time::now();
-    st.steps = static_cast<std::uint64_t>(step_);
-    st.success_rate = static_cast<float>(rate);
-    st.temperature = trainer_->sac().alpha();
-    st.goal_switches = switches_;
-    status_pub_.publish(st);
-    ROS_INFO("agent_node: success_rate: %g over %d episodes (checkpoint step %ld), %lu goal switches published", rate, total, step_,
-             static_cast<unsigned long>(switches_));
-    return rate;
   }
 
+  core::EpisodeStart reset() override { return start(gcp_msgs::Reset::Request()); }
+  core::EpisodeStart resetTo(const core::EvalCase& c) override {
+    gcp_msgs::Reset::Request req;
+    req.start = floats(c.start);
+    req.goal = floats(c.goal);
+    return start(req);
+  }
+
+  void begin(const core::Vector& action) override {
+    gcp_msgs::Action msg;
+    msg.episode = last_.episode;
+    msg.step = last_.step;
+    msg.values = floats(action);
+    action_pub_.publish(msg);
+  }
+
+  core::StepResult finish() override {
+    last_ = next(last_.episode, last_.step + 1);
+    core::StepResult r;
+    r.obs = vec(last_.observation);
+    const Eigen::Index gd = rules_.goalDim();
+    if (last_.achieved_path.empty() || last_.achieved_path.size() % gd != 0)
+      throw std::runtime_error("state " + std::to_string(last_.step) + " has an achieved path of " + std::to_string(last_.achieved_path.size()) +
+                               " values; expected a multiple of the goal size " + std::to_string(gd));
+    r.achieved_path = Eigen::Map<const core::Matrix>(last_.achieved_path.data(), gd, static_cast<Eigen::Index>(last_.achieved_path.size()) / gd);
+    r.terminal = last_.terminal;
+    r.truncated = last_.truncated;
+    r.reward = last_.reward;
+    return r;
+  }
+
+  /// The latest state received (what a goal switch is stamped with).
+  const gcp_msgs::State& last() const { return last_; }
+
  private:
-  static core::Vector vec(const std::vector<float>& v) { return Eigen::Map<const core::Vector>(v.data(), static_cast<Eigen::Index>(v.size())); }
+  core::EpisodeStart start(gcp_msgs::Reset::Request req) {
+    gcp_msgs::Reset srv;
+    srv.request = std::move(req);
+    if (!reset_.call(srv)) throw std::runtime_error("sim_node's reset service call failed (is sim_node running?)");
+    if (!srv.response.success) throw core::UsageError("sim_node refused the reset: " + srv.response.message);
+    last_ = srv.response.state;
+    if (static_cast<int>(last_.observation.size()) != rules_.obsDim() || static_cast<int>(last_.achieved_goal.size()) != rules_.goalDim())
+      throw core::UsageError("sim_node's states have " + std::to_string(last_.observation.size()) + "-D observations and " +
+                             std::to_string(last_.achieved_goal.size()) + "-D goals; " + rules_.name() + " has " +
+                             std::to_string(rules_.obsDim()) + " and " + std::to_string(rules_.goalDim()) +
+                             ": give sim_node and agent_node the same ~env");
+    return {vec(last_.observation), vec(last_.achieved_goal), vec(last_.env_goal)};
+  }
 
   void onState(const gcp_msgs::State& s) {
     std::lock_guard<std::mutex> l(m_);
     states_.push_back(s);
     cv_.notify_all();
   }
+
   /// Wait for the state (episode, step), dropping older ones (the reset state also comes on the topic).
   gcp_msgs::State next(std::uint32_t episode, std::uint32_t step) {
     std::unique_lock<std::mutex> l(m_);
     for (;;) {
       while (!states_.empty()) {
-        gcp_msgs::State s = states_.front();
+        gcp_msgs::State s = std::move(states_.front());
         states_.pop_front();
         if (s.episode == episode && s.step == step) return s;
       }
-      if (!cv_.wait_for(l, std::chrono::seconds(10), [&] { return !states_.empty(); }) || !ros::ok())
-        throw std::runtime_error("no state for episode " + std::to_string(episode) + " step " + std::to_string(step) + " within 10 s (is sim_node in lockstep mode?)");
+      if (!cv_.wait_for(l, std::chrono::seconds(10), [&] { return !states_.empty() || !ros::ok(); }) || !ros::ok())
+        throw std::runtime_error("no state for episode " + std::to_string(episode) + " step " + std::to_string(step) +
+                                 " within 10 s (is sim_node running in lockstep mode?)");
     }
   }
-  void publishSwitch(const gcp_msgs::State& s, const core::GoalTracker& t) {
-    const core::GoalSwitch& sw = t.lastSwitch();
+
+  const core::Env& rules_;
+  ros::Publisher action_pub_;
+  ros::Subscriber state_sub_;
+  ros::ServiceClient reset_;
+  gcp_msgs::State last_;
+  std::mutex m_;
+  std::condition_variable cv_;
+  std::deque<gcp_msgs::State> states_;
+};
+
+/// Publishes goal switches and the 1 Hz status of a run.
+class Reporter : public core::TrainObserver {
+ public:
+  Reporter(ros::NodeHandle& nh, const RosSim& sim, const core::Sac& sac) : sim_(sim), sac_(sac) {
+    switch_pub_ = nh.advertise<gcp_msgs::GoalSwitch>("goal_switch", 100);
+    status_pub_ = nh.advertise<gcp_msgs::TrainingStatus>("status", 1, true);
+  }
+
+  /// Wait until `listeners` nodes subscribe to goal_switch (a recorder started with the launch file).
+  void waitForListeners(int listeners, double seconds) {
+    const ros::WallTime give_up = ros::WallTime::now() + ros::WallDuration(seconds);
+    while (ros::ok() && static_cast<int>(switch_pub_.getNumSubscribers()) < listeners) {
+      if (ros::WallTime::now() > give_up)
+        throw std::runtime_error(std::to_string(switch_pub_.getNumSubscribers()) + " of " + std::to_string(listeners) +
+                                 " listeners subscribed to goal_switch within " + std::to_string(static_cast<int>(seconds)) + " s");
+      ros::WallDuration(0.05).sleep();
+    }
+    if (listeners > 0) ros::WallDuration(1.0).sleep();  // their subscriptions to state and action settle too
+  }
+
+  void onSwitch(const core::GoalSwitch& sw) override {
+    const gcp_msgs::State& s = sim_.last();
     gcp_msgs::GoalSwitch m;
     m.header.stamp = s.header.stamp;
+    m.header.frame_id = s.header.frame_id;
     m.episode = s.episode;
     m.step = s.step;
-    m.previous_bg.assign(sw.previous_bg.data(), sw.previous_bg.data() + sw.previous_bg.size());
-    m.new_bg.assign(sw.new_bg.data(), sw.new_bg.data() + sw.new_bg.size());
-    m.fg.assign(sw.fg.data(), sw.fg.data() + sw.fg.size());
+    m.previous_bg = floats(sw.previous_bg);
+    m.new_bg = floats(sw.new_bg);
+    m.fg = floats(sw.fg);
     m.plan_left = static_cast<std::uint32_t>(sw.plan_left);
     m.reason = "reached";
     switch_pub_.publish(m);
     ++switches_;
   }
 
-  std::unique_ptr<core::Trainer> trainer_;
-  std::unique_ptr<RosPlanner> planner_;
-  long step_ = 0;
-  int episodes_ = 1;
-  int listeners_ = 0;
+  void onStep(const core::TrainProgress& p) override {
+    progress_ = p;
+    const ros::WallTime now = ros::WallTime::now();
+    if ((now - last_status_).toSec() >= 1.0) {
+      last_status_ = now;
+      publish();
+    }
+  }
+
+  /// Publish the status now (the latched last word of a run).
+  void publish() {
+    gcp_msgs::TrainingStatus st;
+    st.header.stamp = ros::Time::now();
+    st.steps = static_cast<std::uint64_t>(progress_.step);
+    st.steps_per_second = static_cast<float>(progress_.steps_per_second);
+    st.success_rate = static_cast<float>(progress_.success_rate);
+    st.critic_loss = progress_.last_update.critic_loss;
+    st.actor_loss = progress_.last_update.actor_loss;
+    st.temperature = sac_.alpha();
+    st.goal_switches = switches_;
+    status_pub_.publish(st);
+  }
+
+  core::TrainProgress& progress() { return progress_; }
+  std::uint64_t switches() const { return switches_; }
+
+ private:
+  const RosSim& sim_;
+  const core::Sac& sac_;
+  ros::Publisher switch_pub_, status_pub_;
+  core::TrainProgress progress_;
+  ros::WallTime last_status_;
   std::uint64_t switches_ = 0;
-  core::Rng rng_{0};
-  ros::Publisher action_pub_, switch_pub_, status_pub_;
-  ros::Subscriber state_sub_;
-  std::mutex m_;
-  std::condition_variable cv_;
-  std::deque<gcp_msgs::State> states_;
 };
+
+/// Lines written to it go to rosout (the Trainer's progress lines).
+class RosLogBuf : public std::stringbuf {
+  int sync() override {
+    std::string s = str();
+    while (!s.empty() && s.back() == '\n') s.pop_back();
+    if (!s.empty()) ROS_INFO("%s", s.c_str());
+    str("");
+    return 0;
+  }
+};
+
+/// The overrides gcp_train takes on its command line, from private parameters.
+YAML::Node overridesFromParams(ros::NodeHandle& pnh) {
+  std::string file;
+  YAML::Node over = pnh.getParam("config", file) ? core::loadYamlFile(file) : YAML::Node(YAML::NodeType::Map);
+  if (!over.IsMap()) throw core::UsageError("~config file " + file + " must hold a YAML map");
+  for (const char* key : {"seed", "steps", "random_steps", "eval_every", "threads"}) {
+    int v = 0;
+    if (!pnh.getParam(key, v)) continue;
+    if (v < 0) throw core::UsageError(std::string("~") + key + " must be >= 0, got " + std::to_string(v));
+    over[key] = v;
+  }
+  std::string her;
+  if (pnh.getParam("her", her)) over["her"]["mode"] = her;
+  return over;
+}
+
+void runNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
+  std::string mode, planner;
+  int listeners = 0;
+  pnh.param<std::string>("mode", mode, "execute");
+  pnh.param<std::string>("planner", planner, "service");
+  pnh.param("listeners", listeners, 0);
+  if (mode != "train" && mode != "execute") throw core::UsageError("~mode must be train or execute, got '" + mode + "'");
+  if (planner != "service" && planner != "local") throw core::UsageError("~planner must be service or local, got '" + planner + "'");
+
+  core::TrainConfig cfg;
+  std::string run;
+  if (mode == "train") {
+    if (!pnh.getParam("out", run)) throw core::UsageError("~out is required in train mode: the run folder to write");
+    std::string env, agent;
+    pnh.param<std::string>("env", env, "dubins_hallway");
+    pnh.param<std::string>("agent", agent, "gcp2");
+    cfg = core::TrainConfig::resolve(env, agent, overridesFromParams(pnh));
+  } else {
+    if (!pnh.getParam("run", run)) throw core::UsageError("~run is required in execute mode: a run folder written by gcp_train");
+    const std::filesystem::path dir(run);
+    if (!std::filesystem::exists(dir / "config.yaml")) throw core::UsageError(run + " has no config.yaml; is it a gcp_train run folder?");
+    cfg = core::TrainConfig::fromYaml(core::loadYamlFile((dir / "config.yaml").string()));
+  }
+  const std::unique_ptr<core::Env> probe = core::makeEnv(cfg.env_config);
+  std::unique_ptr<core::Planner> remote;
+  if (planner == "service") remote = std::make_unique<RosPlanner>(nh, probe->goalDim());
+  core::Trainer trainer(cfg, std::move(remote));
+  const core::Env& rules = trainer.evalEnv();  // goal reached and failure: the same environment's rules
+
+  RosSim sim(nh, rules);
+  Reporter reporter(nh, sim, trainer.sac());
+  if (planner == "service") {
+    if (!ros::service::waitForService("plan_path", ros::Duration(30)) || !ros::service::waitForService("next_goals", ros::Duration(5)))
+      throw std::runtime_error("planner_node's services plan_path / next_goals not up within 30 s (or run with ~planner local)");
+  }
+  sim.connect(30);
+  reporter.waitForListeners(listeners, 30);
+
+  if (mode == "train") {
+    ROS_INFO("agent_node: training %s on %s, seed %lu, %ld steps -> %s (planner: %s)", cfg.agent.c_str(), cfg.env.c_str(),
+             static_cast<unsigned long>(cfg.seed), cfg.steps, run.c_str(), planner.c_str());
+    RosLogBuf buf;
+    std::ostream log(&buf);
+    core::RunOptions opt;
+    opt.source = &sim;
+    opt.observer = &reporter;
+    opt.log_prefix = "agent_node";
+    pnh.param("transitions", opt.transitions, false);
+    trainer.run(run, log, opt);
+    reporter.publish();
+    ROS_INFO("agent_node: done: %s/eval.csv (success_rate %g at step %ld), %lu goal switches published", run.c_str(),
+             reporter.progress().success_rate, cfg.steps, static_cast<unsigned long>(reporter.switches()));
+    return;
+  }
+
+  int episodes = 1;
+  pnh.param("episodes", episodes, 1);
+  if (episodes < 1) throw core::UsageError("~episodes must be >= 1, got " + std::to_string(episodes));
+  const std::string ckpt = (std::filesystem::path(run) / "checkpoint.bin").string();
+  const long step = core::loadCheckpoint(ckpt, trainer.sac());
+  std::string case_file;
+  const auto cases = pnh.getParam("cases", case_file) && !case_file.empty() ? core::readCases(case_file, rules) : rules.evalCases();
+  core::Rng rng(cfg.seed * 5 + 4);
+  int ok = 0, total = 0;
+  for (std::size_t ci = 0; ci < cases.size() && ros::ok(); ++ci)
+    for (int k = 0; k < episodes && ros::ok(); ++k) {
+      const core::EpisodeOutcome o =
+          core::runEpisode(sim, rules, trainer.planner(), trainer.spec(), trainer.sac(), trainer.inputs(), cases[ci], rng, false, &reporter);
+      ++total;
+      ok += o.success;
+      ROS_INFO("agent_node: case %zu episode %d: %s in %d steps, %d goal switches", ci, k, o.success ? "reached" : "missed", o.steps, o.switches);
+    }
+  core::TrainProgress& p = reporter.progress();
+  p.step = step;
+  p.success_rate = total > 0 ? static_cast<double>(ok) / total : 0.0;
+  reporter.publish();
+  ROS_INFO("agent_node: success_rate: %g over %d episodes (checkpoint step %ld), %lu goal switches published", p.success_rate, total, step,
+           static_cast<unsigned long>(reporter.switches()));
+}
 
 }  // namespace gcp::agent
 
@@ -193,9 +378,8 @@ int main(int argc, char** argv) {
   ros::AsyncSpinner spinner(2);
   spinner.start();
   try {
-    gcp::agent::AgentRos node(nh, pnh);
-    node.execute();
-    ros::waitForShutdown();  // keep the latched status available
+    gcp::agent::runNode(nh, pnh);
+    if (pnh.param("linger", false)) ros::waitForShutdown();  // keep the latched status available
   } catch (const std::exception& e) {
     ROS_FATAL("agent_node: %s", e.what());
     return 2;

@@ -18,7 +18,8 @@ int main(int argc, char** argv) {
                             {"her", "both | bg_only | fg_only | none (default both)"},
                             {"threads", "threads for the network maths (default 1)"},
                             {"random-steps", "uniform random actions first (default 5000)"},
-                            {"eval-every", "evaluation period in steps (default 5000)"}},
+                            {"eval-every", "evaluation period in steps (default 5000)"},
+                            {"transitions", "true: also write transitions.csv, every stored step (default false)"}},
                            "usage: gcp_train --out DIR [--env NAME] [--agent NAME] [--seed N] [--steps N] [...]");
     if (args.help()) {
       std::cout << args.usage();
@@ -41,7 +42,11 @@ int main(int argc, char** argv) {
     core::Trainer trainer(cfg);
     std::cout << "[gcp_train] env " << cfg.env << " | agent " << cfg.agent << " | seed " << cfg.seed << " | steps " << cfg.steps
               << " | out " << args.get("out") << std::endl;
-    trainer.run(args.get("out"), std::cout);
+    core::RunOptions opt;
+    const std::string tr = args.get("transitions", "false");
+    if (tr != "true" && tr != "false") throw core::UsageError("--transitions expects true or false, got '" + tr + "'");
+    opt.transitions = tr == "true";
+    trainer.run(args.get("out"), std::cout, opt);
     std::cout << "[gcp_train] done: " << args.get("out") << "/eval.csv" << std::endl;
     return 0;
   });

@@ -48,7 +48,7 @@ class SimRos {
     state_pub_ = nh.advertise<gcp_msgs::State>("state", 10);
     clock_pub_ = nh.advertise<rosgraph_msgs::Clock>("/clock", 10);
     marker_pub_ = nh.advertise<visualization_msgs::MarkerArray>("markers", 1, true);
-    action_sub_ = nh.subscribe("action", 10, &SimRos::onAction, this);
+    action_sub_ = nh.subscribe("action", 10, &SimRos::onAction, this, ros::TransportHints().tcpNoDelay());
     reset_srv_ = nh.advertiseService("reset", &SimRos::onReset, this);
     if (realtime_) timer_ = nh.createWallTimer(ros::WallDuration(1.0 / rate), [this](const ros::WallTimerEvent&) { tick(); });
     ROS_INFO("sim_node: %s in %s mode (call reset to start an episode)", env_name.c_str(), mode.c_str());

@@ -169,7 +169,12 @@ void Sac::save(std::ostream& os) const {
   actor_opt_.save(os);
   for (const auto& o : critic_opt_) o.save(os);
   os.write(reinterpret_cast<const char*>(&log_alpha_), sizeof log_alpha_);
-  os.write(reinterpret_cast<const char*>(&alpha_opt_), sizeof alpha_opt_);
+  // the temperature's Adam field by field, in the layout of the struct on x86-64 (three floats, four zero
+  // bytes, a 64-bit step count), so that no uninitialised padding reaches the file
+  const float f[4] = {alpha_opt_.lr, alpha_opt_.m, alpha_opt_.v, 0.f};
+  const std::int64_t t = alpha_opt_.t;
+  os.write(reinterpret_cast<const char*>(f), sizeof f);
+  os.write(reinterpret_cast<const char*>(&t), sizeof t);
 }
 
 void Sac::load(std::istream& is) {
@@ -181,7 +186,14 @@ void Sac::load(std::istream& is) {
   actor_opt_.load(is);
   for (auto& o : critic_opt_) o.load(is);
   is.read(reinterpret_cast<char*>(&log_alpha_), sizeof log_alpha_);
-  is.read(reinterpret_cast<char*>(&alpha_opt_), sizeof alpha_opt_);
+  float f[4];
+  std::int64_t t = 0;
+  is.read(reinterpret_cast<char*>(f), sizeof f);
+  is.read(reinterpret_cast<char*>(&t), sizeof t);
+  alpha_opt_.lr = f[0];
+  alpha_opt_.m = f[1];
+  alpha_opt_.v = f[2];
+  alpha_opt_.t = static_cast<long>(t);
   if (!is) throw UsageError("checkpoint is truncated");
 }
 

@@ -50,6 +50,7 @@ TEST(Training, SameSeedGivesByteIdenticalEvalCsv) {
     EXPECT_EQ(std::count(ea.begin(), ea.end(), '\n'), 5);  // header + steps 0, 500, 1000, 1500
     EXPECT_EQ(ea, slurp(b / "eval.csv")) << agent;
     EXPECT_EQ(slurp(a / "config.yaml"), slurp(b / "config.yaml"));
+    EXPECT_EQ(slurp(a / "checkpoint.bin"), slurp(b / "checkpoint.bin"));
     // train.csv agrees except for the wall-clock column
     auto strip = [](std::string s) {
       std::stringstream in(s), out;
@@ -144,6 +145,7 @@ TEST(Training, ExternalStepSourceGivesTheSameRunAndTransitions) {
   EXPECT_EQ(std::count(ta.begin(), ta.end(), '\n'), 1 + 1500);  // header + one row per step
   EXPECT_EQ(ta, slurp(b / "transitions.csv"));
   EXPECT_EQ(slurp(a / "eval.csv"), slurp(b / "eval.csv"));
+  EXPECT_EQ(slurp(a / "checkpoint.bin"), slurp(b / "checkpoint.bin"));  // the learner ends in the same state
   EXPECT_EQ(sim.steps, 1500);
   EXPECT_EQ(obs.calls, 1500);
   EXPECT_EQ(obs.last.step, 1500);

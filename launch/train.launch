@@ -1,0 +1,47 @@
+<!-- Train a goal-conditioned policy through the ROS graph: sim_node in lock-step, planner_node, and
+     agent_node in train mode, which writes the run folder gcp_train writes (config.yaml, train.csv,
+     eval.csv, checkpoint.bin) and publishes goal_switch and status.
+     roslaunch gcp_launch train.launch out:=$PWD/runs/ros_gcp2_s0 [seed:=0 steps:=100000 record:=true rviz:=true] -->
+<launch>
+  <arg name="out" doc="run folder to write (an absolute path: roslaunch runs nodes in ~/.ros)"/>
+  <arg name="env" default="dubins_hallway" doc="environment name (a YAML in gcp_core's config/envs)"/>
+  <arg name="agent" default="gcp2" doc="sac_her | sac_her_seq | gcp_final | gcp2 | gcp3 | ..."/>
+  <arg name="seed" default="0" doc="seed of the run; sim_node draws training episodes from the same seed's stream"/>
+  <arg name="steps" default="" doc="environment steps (empty: the environment YAML's train.steps)"/>
+  <arg name="random_steps" default="" doc="uniform random actions before updates start (empty: the YAML's)"/>
+  <arg name="eval_every" default="" doc="evaluation period in steps (empty: the YAML's)"/>
+  <arg name="config" default="" doc="YAML file of overrides, keys as in config.yaml (what gcp_train reads with its config option)"/>
+  <arg name="planner" default="service" doc="service: plans from planner_node; local: the same planner inside agent_node"/>
+  <arg name="transitions" default="false" doc="also write transitions.csv (every stored step) into the run folder"/>
+  <arg name="record" default="false" doc="write a rosbag of goal_switch, state and action into the run folder"/>
+  <arg name="bag" default="$(arg out)/train.bag" doc="rosbag path when record is true"/>
+  <arg name="listeners" default="$(eval 1 if arg('record') else 0)" doc="nodes the agent waits for on goal_switch before it starts (the recorder, a test)"/>
+  <arg name="rviz" default="false" doc="open rviz with the map, agent frame, plan and goal (Debian package rviz)"/>
+  <arg name="required" default="true" doc="end the launch when the agent finishes (false keeps the graph up, as tests need)"/>
+
+  <node pkg="gcp_planner" type="planner_node" name="planner" output="log">
+    <param name="env" value="$(arg env)"/>
+  </node>
+  <node pkg="gcp_sim" type="sim_node" name="sim" output="log">
+    <param name="env" value="$(arg env)"/>
+    <param name="mode" value="lockstep"/>
+    <param name="seed" value="$(arg seed)"/>
+  </node>
+  <node pkg="gcp_agent" type="agent_node" name="agent" output="screen" required="$(arg required)">
+    <param name="mode" value="train"/>
+    <param name="out" value="$(arg out)"/>
+    <param name="env" value="$(arg env)"/>
+    <param name="agent" value="$(arg agent)"/>
+    <param name="seed" value="$(arg seed)"/>
+    <param if="$(eval arg('steps') != '')" name="steps" value="$(arg steps)"/>
+    <param if="$(eval arg('random_steps') != '')" name="random_steps" value="$(arg random_steps)"/>
+    <param if="$(eval arg('eval_every') != '')" name="eval_every" value="$(arg eval_every)"/>
+    <param if="$(eval arg('config') != '')" name="config" value="$(arg config)"/>
+    <param name="planner" value="$(arg planner)"/>
+    <param name="transitions" value="$(arg transitions)"/>
+    <param name="listeners" value="$(arg listeners)"/>
+    <param name="linger" value="$(eval not arg('required'))"/>
+  </node>
+  <node if="$(arg record)" pkg="rosbag" type="record" name="record" args="-O $(arg bag) goal_switch state action"/>
+  <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(find gcp_launch)/rviz/gcp.rviz"/>
+</launch>
