@@ -29,6 +29,6 @@
     <param name="listeners" value="$(arg listeners)"/>
     <param name="linger" value="$(eval not arg('required'))"/>
   </node>
-  <node if="$(arg record)" pkg="rosbag" type="record" name="record" args="-O $(arg bag) goal_switch state action"/>
+  <node if="$(arg record)" pkg="gcp_launch" type="record_bag" name="record" args="$(arg bag) goal_switch state action"/>
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(find gcp_launch)/rviz/gcp.rviz"/>
 </launch>

@@ -14,5 +14,6 @@
   <exec_depend>gcp_launch</exec_depend>
   <depend>roscpp</depend>
   <depend>nav_msgs</depend>
+  <depend>rosbag</depend>
   <test_depend>rostest</test_depend>
 </package>

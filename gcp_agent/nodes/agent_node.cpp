@@ -237,8 +237,8 @@ class Reporter : public core::TrainObserver {
     }
   }
 
-  /// Publish the status now (the latched last word of a run).
-  void publish() {
+  /// Publish the status now; `done` marks the latched last word of a run.
+  void publish(bool done = false) {
     gcp_msgs::TrainingStatus st;
     st.header.stamp = ros::Time::now();
     st.steps = static_cast<std::uint64_t>(progress_.step);
@@ -248,6 +248,7 @@ class Reporter : public core::TrainObserver {
     st.actor_loss = progress_.last_update.actor_loss;
     st.temperature = sac_.alpha();
     st.goal_switches = switches_;
+    st.done = done;
     status_pub_.publish(st);
   }
 
@@ -296,6 +297,7 @@ void runNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
   pnh.param<std::string>("mode", mode, "execute");
   pnh.param<std::string>("planner", planner, "service");
   pnh.param("listeners", listeners, 0);
+  const bool linger = pnh.param("linger", false);
   if (mode != "train" && mode != "execute") throw core::UsageError("~mode must be train or execute, got '" + mode + "'");
   if (planner != "service" && planner != "local") throw core::UsageError("~planner must be service or local, got '" + planner + "'");
 
@@ -339,9 +341,10 @@ void runNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
     opt.log_prefix = "agent_node";
     pnh.param("transitions", opt.transitions, false);
     trainer.run(run, log, opt);
-    reporter.publish();
+    reporter.publish(true);
     ROS_INFO("agent_node: done: %s/eval.csv (success_rate %g at step %ld), %lu goal switches published", run.c_str(),
              reporter.progress().success_rate, cfg.steps, static_cast<unsigned long>(reporter.switches()));
+    if (linger) ros::waitForShutdown();  // the publishers, and so the latched status, live in this scope
     return;
   }
 
@@ -365,9 +368,10 @@ void runNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
   core::TrainProgress& p = reporter.progress();
   p.step = step;
   p.success_rate = total > 0 ? static_cast<double>(ok) / total : 0.0;
-  reporter.publish();
+  reporter.publish(true);
   ROS_INFO("agent_node: success_rate: %g over %d episodes (checkpoint step %ld), %lu goal switches published", p.success_rate, total, step,
            static_cast<unsigned long>(reporter.switches()));
+  if (linger) ros::waitForShutdown();
 }
 
 }  // namespace gcp::agent
@@ -379,7 +383,6 @@ int main(int argc, char** argv) {
   spinner.start();
   try {
     gcp::agent::runNode(nh, pnh);
-    if (pnh.param("linger", false)) ros::waitForShutdown();  // keep the latched status available
   } catch (const std::exception& e) {
     ROS_FATAL("agent_node: %s", e.what());
     return 2;

@@ -7,3 +7,4 @@ float32 critic_loss
 float32 actor_loss
 float32 temperature
 uint64 goal_switches       # goal_switch messages published so far
+bool done                  # true in the last status of a run (training or execution finished)

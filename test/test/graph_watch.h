@@ -1,0 +1,93 @@
+// What the rostest clients watch of a running agent: every state, every goal switch and the status, and
+// the check that each switch happened at a state within the goal radius of the previous bg.
+#pragma once
+#include <gcp_msgs/GoalSwitch.h>
+#include <gcp_msgs/State.h>
+#include <gcp_msgs/TrainingStatus.h>
+#include <gtest/gtest.h>
+#include <ros/ros.h>
+
+#include <map>
+#include <mutex>
+#include <vector>
+
+#include "gcp_core/env/env.h"
+
+namespace gcp::test {
+
+class GraphWatch {
+ public:
+  explicit GraphWatch(ros::NodeHandle& nh) {
+    state_sub_ = nh.subscribe<gcp_msgs::State>("state", 1000, [this](const gcp_msgs::StateConstPtr& s) {
+      std::lock_guard<std::mutex> l(m_);
+      states_[{s->episode, s->step}] = *s;
+    });
+    switch_sub_ = nh.subscribe<gcp_msgs::GoalSwitch>("goal_switch", 1000, [this](const gcp_msgs::GoalSwitchConstPtr& g) {
+      std::lock_guard<std::mutex> l(m_);
+      switches_.push_back(*g);
+    });
+    status_sub_ = nh.subscribe<gcp_msgs::TrainingStatus>("status", 10, [this](const gcp_msgs::TrainingStatusConstPtr& s) {
+      std::lock_guard<std::mutex> l(m_);
+      status_ = s;
+      if (!s->done) ++running_reports_;
+    });
+  }
+
+  /// Wait for the agent's final status (done); false on time-out.
+  bool waitDone(double seconds) {
+    const ros::WallTime give_up = ros::WallTime::now() + ros::WallDuration(seconds);
+    while (ros::WallTime::now() < give_up) {
+      {
+        std::lock_guard<std::mutex> l(m_);
+        if (status_ && status_->done) break;
+      }
+      ros::WallDuration(0.1).sleep();
+    }
+    ros::WallDuration(0.5).sleep();  // the last messages in flight
+    std::lock_guard<std::mutex> l(m_);
+    return status_ && status_->done;
+  }
+
+  /// Every switch arrived (as many as the agent counted), and each at a received state whose sub-step path
+  /// passes within the goal radius of the previous bg.
+  void expectSwitchesAtReachedGoals(const core::Env& env) {
+    std::lock_guard<std::mutex> l(m_);
+    ASSERT_TRUE(status_);
+    EXPECT_EQ(status_->goal_switches, switches_.size());
+    const int gd = env.goalDim();
+    for (const auto& g : switches_) {
+      const auto it = states_.find({g.episode, g.step});
+      ASSERT_NE(it, states_.end()) << "switch at episode " << g.episode << " step " << g.step << " has no state";
+      const auto& path = it->second.achieved_path;
+      ASSERT_EQ(path.size() % gd, 0u);
+      ASSERT_EQ(g.previous_bg.size(), static_cast<std::size_t>(gd));
+      const core::Matrix p = Eigen::Map<const core::Matrix>(path.data(), gd, static_cast<Eigen::Index>(path.size()) / gd);
+      EXPECT_TRUE(env.reached(p, Eigen::Map<const core::Vector>(g.previous_bg.data(), gd)))
+          << "switch at episode " << g.episode << " step " << g.step << " without reaching the previous bg";
+    }
+  }
+
+  gcp_msgs::TrainingStatusConstPtr status() {
+    std::lock_guard<std::mutex> l(m_);
+    return status_;
+  }
+  std::size_t switches() {
+    std::lock_guard<std::mutex> l(m_);
+    return switches_.size();
+  }
+  /// Status messages published while the run was going (the 1 Hz reports).
+  int runningReports() {
+    std::lock_guard<std::mutex> l(m_);
+    return running_reports_;
+  }
+
+ private:
+  std::mutex m_;
+  std::map<std::pair<std::uint32_t, std::uint32_t>, gcp_msgs::State> states_;
+  std::vector<gcp_msgs::GoalSwitch> switches_;
+  gcp_msgs::TrainingStatusConstPtr status_;
+  int running_reports_ = 0;
+  ros::Subscriber state_sub_, switch_sub_, status_sub_;
+};
+
+}  // namespace gcp::test

@@ -1,0 +1,114 @@
+// train.launch for a short budget: agent_node trains through sim_node and planner_node, publishes goal
+// switches only at reached goals and a status at 1 Hz, writes the run folder that gcp_train writes for the
+// same seed and config byte for byte (transitions, evaluations, checkpoint), and the rosbag recorded
+// meanwhile holds as many goal_switch messages as the agent reports.
+#include <gcp_msgs/Action.h>
+#include <gcp_msgs/GoalSwitch.h>
+#include <gtest/gtest.h>
+#include <ros/master.h>
+#include <ros/network.h>
+#include <ros/ros.h>
+#include <rosbag/bag.h>
+#include <rosbag/view.h>
+#include <xmlrpcpp/XmlRpc.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "gcp_core/env/registry.h"
+#include "gcp_core/train/trainer.h"
+#include "graph_watch.h"
+
+using namespace gcp;
+namespace fs = std::filesystem;
+
+namespace {
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::string param(const std::string& name) {
+  std::string v;
+  if (!ros::param::get("~" + name, v)) ADD_FAILURE() << "train.test sets no string ~" << name;
+  return v;
+}
+long number(const std::string& name) {
+  int v = 0;
+  if (!ros::param::get("~" + name, v)) ADD_FAILURE() << "train.test sets no integer ~" << name;
+  return v;
+}
+
+/// Ask a node to shut down over its XML-RPC API (what `rosnode kill` does); rosbag record then closes its bag.
+bool shutdownNode(const std::string& name) {
+  XmlRpc::XmlRpcValue args, result, uri;
+  args[0] = ros::this_node::getName();
+  args[1] = name;
+  if (!ros::master::execute("lookupNode", args, result, uri, true)) return false;
+  std::string host;
+  std::uint32_t port = 0;
+  if (!ros::network::splitURI(static_cast<std::string>(uri), host, port)) return false;
+  XmlRpc::XmlRpcClient client(host.c_str(), static_cast<int>(port), "/");
+  XmlRpc::XmlRpcValue sargs, sres;
+  sargs[0] = ros::this_node::getName();
+  sargs[1] = "train test: bag complete";
+  return client.execute("shutdown", sargs, sres);
+}
+
+/// Messages on a topic, however the recorder spelt its name ("goal_switch" as given, or "/goal_switch").
+int count(const rosbag::Bag& bag, const std::string& topic) {
+  rosbag::View view(bag, rosbag::TopicQuery(std::vector<std::string>{topic, "/" + topic}));
+  return static_cast<int>(view.size());
+}
+}  // namespace
+
+TEST(Train, TheRosRunIsGcpTrainsRunAndItsBagHoldsEverySwitch) {
+  ros::NodeHandle nh;
+  test::GraphWatch watch(nh);
+  const fs::path out = param("out"), bag_path = param("bag");
+  const long steps = number("steps");
+  ASSERT_TRUE(watch.waitDone(240)) << "agent_node published no final status within 240 s";
+  const auto status = watch.status();
+  EXPECT_EQ(status->steps, static_cast<std::uint64_t>(steps));
+  EXPECT_GE(watch.runningReports(), 3) << "a status at 1 Hz while training";
+  EXPECT_GT(watch.switches(), 5u);
+  watch.expectSwitchesAtReachedGoals(*core::makeEnv(core::loadEnvConfig(param("env"))));
+
+  // gcp_train's run for the same seed and config, in this process
+  YAML::Node over;
+  over["seed"] = number("seed");
+  over["steps"] = steps;
+  over["random_steps"] = number("random_steps");
+  over["eval_every"] = number("eval_every");
+  const fs::path ref = fs::path(out.string() + "_gcp_train");
+  fs::remove_all(ref);
+  std::ostringstream log;
+  core::RunOptions opt;
+  opt.transitions = true;
+  core::Trainer(core::TrainConfig::resolve(param("env"), param("agent"), over)).run(ref.string(), log, opt);
+  for (const char* f : {"config.yaml", "transitions.csv", "eval.csv", "checkpoint.bin"}) {
+    const std::string a = slurp(out / f), b = slurp(ref / f);
+    EXPECT_FALSE(a.empty()) << out / f;
+    EXPECT_TRUE(a == b) << f << " differs between the ROS run " << out << " and gcp_train's " << ref;
+  }
+  const std::string tr = slurp(out / "transitions.csv");
+  EXPECT_EQ(std::count(tr.begin(), tr.end(), '\n'), steps + 1);
+
+  // the recorder closes its bag on shutdown
+  ASSERT_TRUE(shutdownNode("/record")) << "could not reach the rosbag recorder";
+  for (int i = 0; i < 100 && !(fs::exists(bag_path) && !fs::exists(bag_path.string() + ".active")); ++i) ros::WallDuration(0.1).sleep();
+  ASSERT_TRUE(fs::exists(bag_path)) << bag_path << " was not closed within 10 s";
+  rosbag::Bag bag(bag_path.string(), rosbag::bagmode::Read);
+  EXPECT_EQ(count(bag, "goal_switch"), static_cast<int>(status->goal_switches));
+  EXPECT_EQ(count(bag, "action"), steps);
+  rosbag::View switches(bag, rosbag::TopicQuery(std::vector<std::string>{"goal_switch", "/goal_switch"}));
+  for (const rosbag::MessageInstance& mi : switches) {
+    const auto g = mi.instantiate<gcp_msgs::GoalSwitch>();
+    ASSERT_TRUE(g);
+    EXPECT_EQ(g->reason, "reached");
+    EXPECT_EQ(g->previous_bg.size(), 2u);
+  }
+}
