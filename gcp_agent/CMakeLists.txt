@@ -17,6 +17,7 @@ endforeach()
 
 # the ROS node (the tools above need no ROS)
 gcp_add_node(agent_node nodes/agent_node.cpp)
+target_include_directories(agent_node PRIVATE src)  # ros_graph.h: the ROS adapters of the core interfaces
 
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(gcp_agent_cli_tests test/test_cli.cpp)
