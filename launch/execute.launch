@@ -5,10 +5,10 @@
   <arg name="run" doc="run folder with config.yaml and checkpoint.bin (written by gcp_train)"/>
   <arg name="env" default="dubins_hallway" doc="environment name; must be the one the run was trained on"/>
   <arg name="episodes" default="1" doc="episodes per case"/>
-  <arg name="cases" default="" doc="CSV of cases with columns start and goal (empty: the environment's evaluation set)"/>
+  <arg name="cases" default="eval_set" doc="CSV of cases with columns start and goal (eval_set: the environment's evaluation set)"/>
   <arg name="planner" default="service" doc="service: plans from planner_node; local: the same planner inside agent_node"/>
   <arg name="record" default="false" doc="write a rosbag of goal_switch, state and action into the run folder"/>
-  <arg name="bag" default="$(arg run)/execute.bag" doc="rosbag path when record is true"/>
+  <arg name="bag" default="auto" doc="rosbag path when record is true (auto: execute.bag in the run folder)"/>
   <arg name="rviz" default="false" doc="open rviz with the map, agent frame, plan and goal (Debian package rviz)"/>
   <arg name="required" default="true" doc="end the launch when the agent finishes (false keeps the graph up, as tests need)"/>
   <arg name="listeners" default="$(eval 1 if arg('record') else 0)" doc="nodes the agent waits for on goal_switch before it starts (the recorder, a test)"/>
@@ -24,11 +24,11 @@
     <param name="mode" value="execute"/>
     <param name="run" value="$(arg run)"/>
     <param name="episodes" value="$(arg episodes)"/>
-    <param name="cases" value="$(arg cases)"/>
+    <param if="$(eval arg('cases') != 'eval_set')" name="cases" value="$(arg cases)"/>
     <param name="planner" value="$(arg planner)"/>
     <param name="listeners" value="$(arg listeners)"/>
     <param name="linger" value="$(eval not arg('required'))"/>
   </node>
-  <node if="$(arg record)" pkg="gcp_launch" type="record_bag" name="record" args="$(arg bag) goal_switch state action"/>
+  <node if="$(arg record)" pkg="gcp_launch" type="record_bag" name="record" args="$(eval (arg('run') + '/execute.bag' if arg('bag') == 'auto' else arg('bag')) + ' goal_switch state action')"/>
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(find gcp_launch)/rviz/gcp.rviz"/>
 </launch>

@@ -7,14 +7,14 @@
   <arg name="env" default="dubins_hallway" doc="environment name (a YAML in gcp_core's config/envs)"/>
   <arg name="agent" default="gcp2" doc="sac_her | sac_her_seq | gcp_final | gcp2 | gcp3 | ..."/>
   <arg name="seed" default="0" doc="seed of the run; sim_node draws training episodes from the same seed's stream"/>
-  <arg name="steps" default="" doc="environment steps (empty: the environment YAML's train.steps)"/>
-  <arg name="random_steps" default="" doc="uniform random actions before updates start (empty: the YAML's)"/>
-  <arg name="eval_every" default="" doc="evaluation period in steps (empty: the YAML's)"/>
-  <arg name="config" default="" doc="YAML file of overrides, keys as in config.yaml (what gcp_train reads with its config option)"/>
+  <arg name="steps" default="yaml" doc="environment steps (yaml: the environment YAML's train.steps, 100k for Dubins)"/>
+  <arg name="random_steps" default="yaml" doc="uniform random actions before updates start (yaml: the environment YAML's)"/>
+  <arg name="eval_every" default="yaml" doc="evaluation period in steps (yaml: the environment YAML's)"/>
+  <arg name="config" default="none" doc="YAML file of overrides, keys as in config.yaml (what gcp_train reads with its config option)"/>
   <arg name="planner" default="service" doc="service: plans from planner_node; local: the same planner inside agent_node"/>
   <arg name="transitions" default="false" doc="also write transitions.csv (every stored step) into the run folder"/>
   <arg name="record" default="false" doc="write a rosbag of goal_switch, state and action into the run folder"/>
-  <arg name="bag" default="$(arg out)/train.bag" doc="rosbag path when record is true"/>
+  <arg name="bag" default="auto" doc="rosbag path when record is true (auto: train.bag in the run folder)"/>
   <arg name="listeners" default="$(eval 1 if arg('record') else 0)" doc="nodes the agent waits for on goal_switch before it starts (the recorder, a test)"/>
   <arg name="rviz" default="false" doc="open rviz with the map, agent frame, plan and goal (Debian package rviz)"/>
   <arg name="required" default="true" doc="end the launch when the agent finishes (false keeps the graph up, as tests need)"/>
@@ -33,15 +33,15 @@
     <param name="env" value="$(arg env)"/>
     <param name="agent" value="$(arg agent)"/>
     <param name="seed" value="$(arg seed)"/>
-    <param if="$(eval arg('steps') != '')" name="steps" value="$(arg steps)"/>
-    <param if="$(eval arg('random_steps') != '')" name="random_steps" value="$(arg random_steps)"/>
-    <param if="$(eval arg('eval_every') != '')" name="eval_every" value="$(arg eval_every)"/>
-    <param if="$(eval arg('config') != '')" name="config" value="$(arg config)"/>
+    <param if="$(eval arg('steps') != 'yaml')" name="steps" value="$(arg steps)"/>
+    <param if="$(eval arg('random_steps') != 'yaml')" name="random_steps" value="$(arg random_steps)"/>
+    <param if="$(eval arg('eval_every') != 'yaml')" name="eval_every" value="$(arg eval_every)"/>
+    <param if="$(eval arg('config') != 'none')" name="config" value="$(arg config)"/>
     <param name="planner" value="$(arg planner)"/>
     <param name="transitions" value="$(arg transitions)"/>
     <param name="listeners" value="$(arg listeners)"/>
     <param name="linger" value="$(eval not arg('required'))"/>
   </node>
-  <node if="$(arg record)" pkg="gcp_launch" type="record_bag" name="record" args="$(arg bag) goal_switch state action"/>
+  <node if="$(arg record)" pkg="gcp_launch" type="record_bag" name="record" args="$(eval (arg('out') + '/train.bag' if arg('bag') == 'auto' else arg('bag')) + ' goal_switch state action')"/>
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(find gcp_launch)/rviz/gcp.rviz"/>
 </launch>
