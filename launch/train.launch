@@ -11,7 +11,7 @@
   <arg name="random_steps" default="yaml" doc="uniform random actions before updates start (yaml: the environment YAML's)"/>
   <arg name="eval_every" default="yaml" doc="evaluation period in steps (yaml: the environment YAML's)"/>
   <arg name="config" default="none" doc="YAML file of overrides, keys as in config.yaml (what gcp_train reads with its config option)"/>
-  <arg name="planner" default="service" doc="service: plans from planner_node; local: the same planner inside agent_node"/>
+  <arg name="planner" default="local" doc="local: the planner of the same YAML inside agent_node (fastest: HER asks one batch per update); service: plans from planner_node"/>
   <arg name="transitions" default="false" doc="also write transitions.csv (every stored step) into the run folder"/>
   <arg name="record" default="false" doc="write a rosbag of goal_switch, state and action into the run folder"/>
   <arg name="bag" default="auto" doc="rosbag path when record is true (auto: train.bag in the run folder)"/>
