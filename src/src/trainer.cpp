@@ -130,14 +130,13 @@ void Trainer::run(const std::string& out, std::ostream& log, const RunOptions& o
   double ep_ret = 0;
   bool ep_success = false;
   bool need_reset = true;
-  double last_success = std::nan("");
   const auto start = std::chrono::steady_clock::now();
   auto last_print = start;
   auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
 
   auto do_eval = [&](long step) {
     const EvalSummary s = evaluateNow();
-    last_success = progress.success_rate = s.success_rate;
+    progress.success_rate = s.success_rate;
     eval_csv << step << "," << num(s.success_rate) << "," << num(s.mean_time_to_goal) << "," << num(s.mean_return) << ","
              << s.episodes << "\n";
     eval_csv.flush();
@@ -236,7 +235,7 @@ void Trainer::run(const std::string& out, std::ostream& log, const RunOptions& o
       const double rate = done_steps / elapsed();
       log << "[" << options.log_prefix << "] step " << done_steps << "/" << config_.steps << " (" << std::fixed << std::setprecision(1)
           << 100.0 * done_steps / config_.steps << "%) | " << std::setprecision(0) << rate << " steps/s | ETA "
-          << duration((config_.steps - done_steps) / rate) << " | success " << std::setprecision(2) << last_success
+          << duration((config_.steps - done_steps) / rate) << " | success " << std::setprecision(2) << progress.success_rate
           << std::defaultfloat << std::endl;
     }
   }
