@@ -147,7 +147,6 @@ void Trainer::run(const std::string& out, std::ostream& log, const RunOptions& o
   Vector input(inputs_->dim());
   Vector obs, ag;
   long episode = 0;
-  int t = 0;
   for (long step = 0; step < config_.steps; ++step) {
     if (need_reset) {
       const EpisodeStart s0 = source.reset();
@@ -159,7 +158,6 @@ void Trainer::run(const std::string& out, std::ostream& log, const RunOptions& o
       ep_success = false;
       need_reset = false;
       ++episode;
-      t = 0;
     }
     const Vector bg = tracker.storedBg();
     const Vector fg = spec_.twoGoals() ? tracker.fg() : bg;
@@ -190,12 +188,11 @@ void Trainer::run(const std::string& out, std::ostream& log, const RunOptions& o
     const StepResult r = source.finish();
     const Vector next_ag = r.achieved_path.col(r.achieved_path.cols() - 1);
     if (transitions.is_open()) {
-      transitions << step << "," << episode << "," << t << "," << floats(obs) << "," << floats(ag) << "," << floats(bg) << ","
+      transitions << step << "," << episode << "," << writer.length() << "," << floats(obs) << "," << floats(ag) << "," << floats(bg) << ","
                   << floats(fg) << "," << floats(action) << "," << floats(Vector::Constant(1, r.reward)) << "," << r.terminal << ","
                   << r.truncated << "," << floats(next_ag) << "\n";
     }
     writer.add(action, bg, fg, r, next_ag);
-    ++t;
     ep_ret += r.reward;
     ep_success = ep_success || (r.terminal && !env.failed(r.obs));
     const bool done = r.terminal || r.truncated;
