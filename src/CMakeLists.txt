@@ -5,6 +5,7 @@ find_package(catkin REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(OpenMP REQUIRED)
 find_package(yaml-cpp REQUIRED)
+find_package(mujoco REQUIRED)
 
 catkin_package(
   INCLUDE_DIRS include
@@ -22,8 +23,10 @@ add_library(gcp_core
   src/graph_planner.cpp
   src/grid_map.cpp
   src/mlp.cpp
+  src/mujoco_sim.cpp
   src/registry.cpp
   src/sac.cpp
+  src/snake_maze.cpp
   src/train_config.cpp
   src/trainer.cpp
   src/xgc.cpp
@@ -32,13 +35,14 @@ add_library(gcp_core
 target_include_directories(gcp_core PUBLIC include)
 target_compile_features(gcp_core PUBLIC cxx_std_17)
 target_compile_definitions(gcp_core PRIVATE GCP_CORE_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/config")
-target_link_libraries(gcp_core PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX yaml-cpp)
+target_link_libraries(gcp_core PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX yaml-cpp mujoco::mujoco)
 
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(gcp_core_tests
     test/test_mlp.cpp
     test/test_sac.cpp
     test/test_dubins.cpp
+    test/test_snake_maze.cpp
     test/test_planner.cpp
     test/test_xgc.cpp
     test/test_replay.cpp

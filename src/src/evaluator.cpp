@@ -86,7 +86,7 @@ EvalSummary evaluate(Env& env, const Planner& planner, const AgentSpec& spec, Sa
   int ok = 0;
   for (const auto& c : cases)
     for (int k = 0; k < episodes_per_case; ++k) {
-      EpisodeOutcome o = runEpisode(env, planner, spec, sac, inputs, c, rng, record);
+      EpisodeOutcome o = runEpisode(env, planner, spec, sac, inputs, env.evalVariant(c, rng), rng, record);
       ++s.episodes;
       s.mean_return += o.ret;
       if (o.success) {

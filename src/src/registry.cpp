@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "gcp_core/env/dubins_hallway.h"
+#include "gcp_core/env/snake_maze.h"
 #include "gcp_core/planner/graph_planner.h"
 #include "gcp_core/util/yaml_util.h"
 
@@ -38,8 +39,10 @@ YAML::Node loadEnvConfig(const std::string& name) {
 
 std::unique_ptr<Env> makeEnv(const YAML::Node& c) {
   const auto name = as<std::string>(need(c, "name", "env"), "env.name");
-  if (name == "dubins_hallway") return std::make_unique<DubinsHallway>(c);
-  throw UsageError("environment YAML names an unknown environment type '" + name + "'");
+  const auto type = c["type"] ? as<std::string>(c["type"], "env.type") : name;
+  if (type == "dubins_hallway") return std::make_unique<DubinsHallway>(c);
+  if (type == "point_maze") return std::make_unique<SnakeMaze>(c);
+  throw UsageError("environment '" + name + "' has an unknown type '" + type + "'; expected dubins_hallway or point_maze");
 }
 
 std::unique_ptr<Planner> makePlanner(const YAML::Node& c, const Env& env) {

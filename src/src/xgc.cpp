@@ -19,9 +19,10 @@ bool xgcTerminal(const Env& env, const Eigen::Ref<const Matrix>& path, const Eig
 
 InputBuilder::InputBuilder(const Env& env, bool two_goals)
     : two_(two_goals),
+      relative_(env.relativeGoals()),
       obs_dim_(env.obsDim()),
       goal_dim_(env.goalDim()),
-      dim_(env.obsDim() + (two_goals ? 4 : 2) * env.goalDim()),
+      dim_(env.obsDim() + (two_goals ? 2 : 1) * (relative_ ? 1 : 2) * env.goalDim()),
       oo_(env.obsOffset()),
       os_(env.obsScale()),
       go_(env.goalOffset()),
@@ -32,6 +33,11 @@ void InputBuilder::build(const Eigen::Ref<const Vector>& obs, const Eigen::Ref<c
                          const Eigen::Ref<const Vector>& bg, const Eigen::Ref<const Vector>& fg, Eigen::Ref<Vector> out) const {
   const int g = goal_dim_;
   out.head(obs_dim_) = (obs - oo_).cwiseQuotient(os_);
+  if (relative_) {
+    out.segment(obs_dim_, g) = (bg - ag).cwiseQuotient(ds_);
+    if (two_) out.segment(obs_dim_ + g, g) = (fg - ag).cwiseQuotient(ds_);
+    return;
+  }
   out.segment(obs_dim_, g) = (bg - go_).cwiseQuotient(gs_);
   if (two_) {
     out.segment(obs_dim_ + g, g) = (fg - go_).cwiseQuotient(gs_);

@@ -62,6 +62,12 @@ class Env {
   virtual std::vector<EvalCase> evalCases() const = 0;
   /// True when a fixed start and goal always give the same episode (one evaluation episode per case then suffices).
   virtual bool deterministic() const { return true; }
+  /// The case an evaluation episode actually starts from: the case itself, or (environments that are not
+  /// deterministic()) the case with the environment's start noise drawn from `rng`.
+  virtual EvalCase evalVariant(const EvalCase& c, Rng& /*rng*/) const { return c; }
+  /// True where the networks see goals only relative to the achieved goal (paper appendix A.2): the
+  /// observation then leaves the position out, and the absolute goals are not network inputs.
+  virtual bool relativeGoals() const { return false; }
 
   /// Affine normalisation of observations and goals for the networks: (v - offset) / scale.
   virtual Vector obsOffset() const = 0;

@@ -1,0 +1,70 @@
+# SnakeMaze5 (paper sec. 5.1): a MuJoCo point mass in a serpentine maze of five corridors (unit cells, one cell
+# wide, walls one cell thick). The route from the start area (bottom-left) to the hardest goal (top-right) runs
+# 28 along the corridors. The velocity limit is 10 instead of the usual 5 (paper footnote): at 10 the ball needs
+# about 2 to stop (gear 100 on a 4.19 kg ball), so turns have to be anticipated.
+name: snake_maze5
+type: point_maze          # the environment class; a new maze only needs a new map and graph
+map:
+  cell_size: 1.0
+  # '#' wall, '.' free; row 0 is the top; (0, 0) is the bottom-left corner
+  grid: |
+    #######
+    #.....#
+    #.#####
+    #.....#
+    #####.#
+    #.....#
+    #.#####
+    #.....#
+    #####.#
+    #.....#
+    #######
+ball:
+  radius: 0.1
+  density: 1000           # mass 4.19 kg
+dynamics:
+  timestep: 0.01          # MuJoCo step (s)
+  substeps: 1             # MuJoCo steps per environment step; goals are checked after each
+  gear: 100               # motor force = 100 N x ctrl, ctrl in [-1, 1]
+  damping: 1
+  max_speed: 10           # |vx|, |vy| clipped to this before each MuJoCo step
+goal_radius: 0.45
+max_episode_steps: 1000
+start_margin: 0.15        # training starts and goals keep this distance from walls
+planner:
+  type: graph
+  goal_spacing: 2.0       # a goal at least every 2 along the route
+  nodes:                  # corridor ends, in route order from the start area
+    - [1.5, 1.5]
+    - [5.5, 1.5]
+    - [5.5, 3.5]
+    - [1.5, 3.5]
+    - [1.5, 5.5]
+    - [5.5, 5.5]
+    - [5.5, 7.5]
+    - [1.5, 7.5]
+    - [1.5, 9.5]
+    - [5.5, 9.5]
+  edges: [[0, 1], [1, 2], [2, 3], [3, 4], [4, 5], [5, 6], [6, 7], [7, 8], [8, 9]]
+ompl:                     # used with --planner ompl (gcp_train, gcp_eval) or planner_type:=ompl (nodes)
+  algorithm: RRTConnect
+  time_limit: 0.5         # s per query
+  clearance: 0.15
+eval:
+  start: [1.5, 1.5]       # x y, at rest: the start of the first corridor
+  start_noise: 0.1        # each evaluation episode starts up to 0.1 away in x and y
+  goals:
+    - [5.5, 9.5]          # the hardest goal: the far end of the fifth corridor
+sac:                      # paper Table 5, SnakeMaze5 column
+  hidden: [512, 512]
+  gamma: 0.99
+  actor_lr: 3.0e-4
+  critic_lr: 3.0e-4
+  alpha_lr: 5.0e-3
+  batch_size: 256
+sac_her_gamma: 0.995      # SAC+HER on the final goal (paper A.3)
+train:
+  steps: 60000
+  random_steps: 5000
+  eval_every: 2500
+  eval_episodes: 10

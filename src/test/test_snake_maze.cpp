@@ -1,0 +1,155 @@
+// SnakeMaze5: the generated MuJoCo model, sizes, the velocity clip, walls, goal rules, determinism, the
+// evaluation case and its expert plan.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "gcp_core/env/registry.h"
+#include "gcp_core/env/snake_maze.h"
+
+using namespace gcp::core;
+
+namespace {
+Vector v2(float a, float b) { return (Vector(2) << a, b).finished(); }
+
+struct Maze {
+  YAML::Node cfg = loadEnvConfig("snake_maze5");
+  SnakeMaze env{cfg};
+};
+}  // namespace
+
+TEST(SnakeMaze, SizesAndModel) {
+  Maze m;
+  EXPECT_EQ(m.env.obsDim(), 4);
+  EXPECT_EQ(m.env.goalDim(), 2);
+  EXPECT_EQ(m.env.actionDim(), 2);
+  EXPECT_EQ(m.env.startDim(), 2);
+  EXPECT_FLOAT_EQ(m.env.goalRadius(), 0.45f);
+  EXPECT_TRUE(m.env.goalsTerminal());
+  const mjModel* mm = m.env.sim().model();
+  EXPECT_EQ(mm->nq, 2);
+  EXPECT_EQ(mm->nu, 2);
+  EXPECT_DOUBLE_EQ(mm->opt.timestep, 0.01);
+  EXPECT_DOUBLE_EQ(mm->actuator_gear[0], 100.0);
+  EXPECT_DOUBLE_EQ(mm->dof_damping[0], 1.0);
+  EXPECT_NEAR(mm->body_mass[m.env.sim().bodyId("ball")], 4.0 / 3.0 * M_PI * 1e-3 * 1000, 1e-9);
+  // wall cells merge into one box per run in a row: the top and bottom rows are one run, the other 9 rows two
+  int walls = 0;
+  for (int g = 0; g < mm->ngeom; ++g) walls += mm->geom_type[g] == mjGEOM_BOX;
+  EXPECT_EQ(walls, 2 + 9 * 2);
+  // five corridors: the route from the start to the hardest goal is 28 long
+  ASSERT_EQ(m.env.evalCases().size(), 1u);
+  auto planner = makePlanner(m.cfg, m.env);
+  const auto c = m.env.evalCases()[0];
+  const PlanResult p = planner->plan(c.start, c.goal);
+  ASSERT_TRUE(p.ok) << p.message;
+  double len = (p.goals.col(0) - c.start).norm();
+  for (Eigen::Index k = 1; k < p.goals.cols(); ++k) {
+    len += (p.goals.col(k) - p.goals.col(k - 1)).norm();
+    EXPECT_TRUE(m.env.map().segmentFree(p.goals(0, k - 1), p.goals(1, k - 1), p.goals(0, k), p.goals(1, k)));
+  }
+  EXPECT_NEAR(len, 28.0, 1e-4);
+  EXPECT_EQ(p.goals.cols(), 14);  // 4-long corridors in two goals, 2-long links in one
+}
+
+TEST(SnakeMaze, FullThrustReachesTheSpeedLimitAndStaysThere) {
+  Maze m;
+  m.env.resetTo(v2(1.5f, 1.5f), v2(5.5f, 9.5f));
+  // 100 N on 4.19 kg: 10 m/s after about 0.42 s
+  int steps_to_limit = -1;
+  double max_v = 0;
+  for (int t = 0; t < 50; ++t) {
+    const StepResult r = m.env.step(v2(1.f, 0.f));
+    max_v = std::max(max_v, static_cast<double>(r.obs[2]));
+    if (steps_to_limit < 0 && r.obs[2] > 9.5f) steps_to_limit = t + 1;
+    EXPECT_NEAR(r.obs[1], 1.5f, 1e-5);
+  }
+  EXPECT_GE(steps_to_limit, 38);
+  EXPECT_LE(steps_to_limit, 46);
+  EXPECT_LE(max_v, 10.0 + 100.0 / m.env.sim().model()->body_mass[1] * 0.01 + 1e-9);
+  // the ball stops at the east wall (x = 6 minus its radius), never inside it
+  StepResult r;
+  for (int t = 0; t < 200; ++t) r = m.env.step(v2(1.f, 0.f));
+  EXPECT_LT(r.obs[0], 6.0f - 0.09f);
+  EXPECT_GT(r.obs[0], 6.0f - 0.2f);
+  EXPECT_LT(std::abs(r.obs[2]), 0.5f);
+}
+
+TEST(SnakeMaze, RandomActionsNeverEnterAWall) {
+  Maze m;
+  Rng rng(5);
+  for (int ep = 0; ep < 5; ++ep) {
+    m.env.reset(rng);
+    for (int t = 0; t < 400; ++t) {
+      const StepResult r = m.env.step(v2(static_cast<float>(rng.uniform(-1, 1)), static_cast<float>(rng.uniform(-1, 1))));
+      ASSERT_TRUE(m.env.map().freeWithMargin(r.obs[0], r.obs[1], 0.05)) << "ball at (" << r.obs[0] << ", " << r.obs[1] << ")";
+      ASSERT_LE(std::abs(r.obs[2]), 10.3f);
+      if (r.terminal) break;
+    }
+  }
+}
+
+TEST(SnakeMaze, GoalIsTerminalAndRewardedOnlyWithinTheRadius) {
+  Maze m;
+  m.env.resetTo(v2(1.5f, 1.5f), v2(2.5f, 1.5f));  // 1 ahead: reached at 0.55
+  bool done = false;
+  int t = 0;
+  StepResult r;
+  while (!done && t < 100) {
+    r = m.env.step(v2(0.3f, 0.f));
+    ++t;
+    done = r.terminal || r.truncated;
+    if (!r.terminal) {
+      EXPECT_GE((r.achieved_path.col(0) - v2(2.5f, 1.5f)).norm(), 0.45f);
+    }
+  }
+  ASSERT_TRUE(r.terminal);
+  EXPECT_FALSE(r.truncated);
+  EXPECT_EQ(r.reward, 1.f);
+  EXPECT_LT((r.achieved_path.col(0) - v2(2.5f, 1.5f)).norm(), 0.45f);
+  EXPECT_GT((r.achieved_path.col(0) - v2(2.5f, 1.5f)).norm(), 0.35f);  // ended on entering the ball, not at its centre
+  // time-out: truncated, never terminal
+  m.env.resetTo(v2(1.5f, 1.5f), v2(5.5f, 9.5f));
+  for (int k = 0; k < m.env.maxEpisodeSteps(); ++k) r = m.env.step(v2(0.f, 0.f));
+  EXPECT_TRUE(r.truncated);
+  EXPECT_FALSE(r.terminal);
+}
+
+TEST(SnakeMaze, SameSeedSameEpisode) {
+  Maze a, b;
+  Rng ra(11), rb(11), act_a(3), act_b(3);
+  a.env.reset(ra);
+  b.env.reset(rb);
+  for (int t = 0; t < 300; ++t) {
+    const Vector u = v2(static_cast<float>(act_a.uniform(-1, 1)), static_cast<float>(act_a.uniform(-1, 1)));
+    const Vector w = v2(static_cast<float>(act_b.uniform(-1, 1)), static_cast<float>(act_b.uniform(-1, 1)));
+    const StepResult x = a.env.step(u), y = b.env.step(w);
+    ASSERT_EQ(x.obs, y.obs) << "step " << t;
+  }
+  EXPECT_EQ(a.env.envGoal(), b.env.envGoal());
+  // the evaluation noise is bounded and drawn from the caller's stream
+  Rng e1(2), e2(2);
+  const EvalCase c = a.env.evalCases()[0];
+  const EvalCase v1 = a.env.evalVariant(c, e1), v2c = a.env.evalVariant(c, e2);
+  EXPECT_EQ(v1.start, v2c.start);
+  EXPECT_LE((v1.start - c.start).cwiseAbs().maxCoeff(), 0.1f + 1e-6f);
+  EXPECT_GT((v1.start - c.start).norm(), 0.f);
+  EXPECT_FALSE(a.env.deterministic());
+}
+
+TEST(SnakeMaze, RefusesStartsAndGoalsInWalls) {
+  Maze m;
+  try {
+    m.env.resetTo(v2(3.5f, 2.5f), v2(5.5f, 9.5f));  // the wall between the first two corridors
+    FAIL() << "start in a wall accepted";
+  } catch (const UsageError& e) {
+    EXPECT_NE(std::string(e.what()).find("in a wall"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(m.env.resetTo(v2(1.5f, 1.5f), v2(3.5f, 4.5f)), UsageError);
+  EXPECT_THROW(m.env.resetTo(v2(1.5f, 1.5f), v2(-1.f, 1.5f)), UsageError);
+  EXPECT_THROW(m.env.resetTo(v2(1.05f, 1.5f), v2(5.5f, 9.5f)), UsageError);  // closer to the wall than the ball's radius
+  auto planner = makePlanner(m.cfg, m.env);
+  const PlanResult p = planner->plan(v2(1.5f, 1.5f), v2(3.5f, 4.5f));
+  EXPECT_FALSE(p.ok);
+  EXPECT_NE(p.message.find("inside a wall"), std::string::npos) << p.message;
+}
