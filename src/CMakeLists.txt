@@ -20,8 +20,10 @@ add_library(gcp_core
   src/dubins_hallway.cpp
   src/episode_buffer.cpp
   src/evaluator.cpp
+  src/gc_cartpole.cpp
   src/graph_planner.cpp
   src/grid_map.cpp
+  src/line_planner.cpp
   src/mlp.cpp
   src/mujoco_sim.cpp
   src/registry.cpp
@@ -43,6 +45,7 @@ if(CATKIN_ENABLE_TESTING)
     test/test_sac.cpp
     test/test_dubins.cpp
     test/test_snake_maze.cpp
+    test/test_cartpole.cpp
     test/test_planner.cpp
     test/test_xgc.cpp
     test/test_replay.cpp

@@ -5,8 +5,10 @@
 #include <filesystem>
 
 #include "gcp_core/env/dubins_hallway.h"
+#include "gcp_core/env/gc_cartpole.h"
 #include "gcp_core/env/snake_maze.h"
 #include "gcp_core/planner/graph_planner.h"
+#include "gcp_core/planner/line_planner.h"
 #include "gcp_core/util/yaml_util.h"
 
 namespace gcp::core {
@@ -42,7 +44,8 @@ std::unique_ptr<Env> makeEnv(const YAML::Node& c) {
   const auto type = c["type"] ? as<std::string>(c["type"], "env.type") : name;
   if (type == "dubins_hallway") return std::make_unique<DubinsHallway>(c);
   if (type == "point_maze") return std::make_unique<SnakeMaze>(c);
-  throw UsageError("environment '" + name + "' has an unknown type '" + type + "'; expected dubins_hallway or point_maze");
+  if (type == "gc_cartpole") return std::make_unique<GcCartpole>(c);
+  throw UsageError("environment '" + name + "' has an unknown type '" + type + "'; expected dubins_hallway, point_maze or gc_cartpole");
 }
 
 std::unique_ptr<Planner> makePlanner(const YAML::Node& c, const Env& env) {
@@ -52,7 +55,8 @@ std::unique_ptr<Planner> makePlanner(const YAML::Node& c, const Env& env) {
     if (env.gridMap() == nullptr) throw UsageError("planner type 'graph' needs a 2-D map environment");
     return std::make_unique<GraphPlanner>(GraphPlanner::fromYaml(p, *env.gridMap(), env.goalRadius()));
   }
-  throw UsageError("unknown planner type '" + type + "'; expected graph");
+  if (type == "line") return std::make_unique<LinePlanner>(LinePlanner::fromYaml(p, env.goalDim(), env.goalRadius()));
+  throw UsageError("unknown planner type '" + type + "'; expected graph or line");
 }
 
 }  // namespace gcp::core
