@@ -21,6 +21,7 @@ add_library(gcp_core
   src/episode_buffer.cpp
   src/evaluator.cpp
   src/gc_cartpole.cpp
+  src/gc_humanoid.cpp
   src/graph_planner.cpp
   src/grid_map.cpp
   src/line_planner.cpp
@@ -46,6 +47,7 @@ if(CATKIN_ENABLE_TESTING)
     test/test_dubins.cpp
     test/test_snake_maze.cpp
     test/test_cartpole.cpp
+    test/test_humanoid.cpp
     test/test_planner.cpp
     test/test_xgc.cpp
     test/test_replay.cpp

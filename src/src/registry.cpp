@@ -6,6 +6,7 @@
 
 #include "gcp_core/env/dubins_hallway.h"
 #include "gcp_core/env/gc_cartpole.h"
+#include "gcp_core/env/gc_humanoid.h"
 #include "gcp_core/env/snake_maze.h"
 #include "gcp_core/planner/graph_planner.h"
 #include "gcp_core/planner/line_planner.h"
@@ -45,7 +46,9 @@ std::unique_ptr<Env> makeEnv(const YAML::Node& c) {
   if (type == "dubins_hallway") return std::make_unique<DubinsHallway>(c);
   if (type == "point_maze") return std::make_unique<SnakeMaze>(c);
   if (type == "gc_cartpole") return std::make_unique<GcCartpole>(c);
-  throw UsageError("environment '" + name + "' has an unknown type '" + type + "'; expected dubins_hallway, point_maze or gc_cartpole");
+  if (type == "gc_humanoid") return std::make_unique<GcHumanoid>(c);
+  throw UsageError("environment '" + name + "' has an unknown type '" + type +
+                   "'; expected dubins_hallway, point_maze, gc_cartpole or gc_humanoid");
 }
 
 std::unique_ptr<Planner> makePlanner(const YAML::Node& c, const Env& env) {
