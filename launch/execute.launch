@@ -7,6 +7,7 @@
   <arg name="episodes" default="1" doc="episodes per case"/>
   <arg name="cases" default="eval_set" doc="CSV of cases with columns start and goal (eval_set: the environment's evaluation set)"/>
   <arg name="planner" default="service" doc="service: plans from planner_node; local: the same planner inside agent_node"/>
+  <arg name="planner_type" default="yaml" doc="yaml: the environment YAML's planner; graph, line or ompl: that planner instead (OMPL settings: the YAML's ompl section)"/>
   <arg name="record" default="false" doc="write a rosbag of goal_switch, state and action into the run folder"/>
   <arg name="bag" default="auto" doc="rosbag path when record is true (auto: execute.bag in the run folder)"/>
   <arg name="rviz" default="false" doc="open rviz with the map, agent frame, plan and goal (Debian package rviz)"/>
@@ -15,6 +16,7 @@
 
   <node pkg="gcp_planner" type="planner_node" name="planner" output="log">
     <param name="env" value="$(arg env)"/>
+    <param if="$(eval arg('planner_type') != 'yaml')" name="planner_type" value="$(arg planner_type)"/>
   </node>
   <node pkg="gcp_sim" type="sim_node" name="sim" output="log">
     <param name="env" value="$(arg env)"/>
@@ -26,6 +28,7 @@
     <param name="episodes" value="$(arg episodes)"/>
     <param if="$(eval arg('cases') != 'eval_set')" name="cases" value="$(arg cases)"/>
     <param name="planner" value="$(arg planner)"/>
+    <param if="$(eval arg('planner_type') != 'yaml')" name="planner_type" value="$(arg planner_type)"/>
     <param name="listeners" value="$(arg listeners)"/>
     <param name="linger" value="$(eval not arg('required'))"/>
   </node>

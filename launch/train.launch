@@ -13,6 +13,7 @@
   <arg name="config" default="none" doc="YAML file of overrides, keys as in config.yaml (what gcp_train reads with its config option)"/>
   <arg name="planner" default="local" doc="local: the planner of the same YAML inside agent_node (fastest: HER asks one batch per update); service: plans from planner_node"/>
   <arg name="transitions" default="false" doc="also write transitions.csv (every stored step) into the run folder"/>
+  <arg name="planner_type" default="yaml" doc="yaml: the environment YAML's planner; graph, line or ompl: that planner instead (OMPL settings: the YAML's ompl section)"/>
   <arg name="record" default="false" doc="write a rosbag of goal_switch, state and action into the run folder"/>
   <arg name="bag" default="auto" doc="rosbag path when record is true (auto: train.bag in the run folder)"/>
   <arg name="listeners" default="$(eval 1 if arg('record') else 0)" doc="nodes the agent waits for on goal_switch before it starts (the recorder, a test)"/>
@@ -21,6 +22,7 @@
 
   <node pkg="gcp_planner" type="planner_node" name="planner" output="log">
     <param name="env" value="$(arg env)"/>
+    <param if="$(eval arg('planner_type') != 'yaml')" name="planner_type" value="$(arg planner_type)"/>
   </node>
   <node pkg="gcp_sim" type="sim_node" name="sim" output="log">
     <param name="env" value="$(arg env)"/>
@@ -38,6 +40,7 @@
     <param if="$(eval arg('eval_every') != 'yaml')" name="eval_every" value="$(arg eval_every)"/>
     <param if="$(eval arg('config') != 'none')" name="config" value="$(arg config)"/>
     <param name="planner" value="$(arg planner)"/>
+    <param if="$(eval arg('planner_type') != 'yaml')" name="planner_type" value="$(arg planner_type)"/>
     <param name="transitions" value="$(arg transitions)"/>
     <param name="listeners" value="$(arg listeners)"/>
     <param name="linger" value="$(eval not arg('required'))"/>

@@ -6,6 +6,7 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(OpenMP REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(mujoco REQUIRED)
+find_package(ompl REQUIRED)  # /usr/share/ompl/cmake/omplConfig.cmake: OMPL_INCLUDE_DIRS, OMPL_LIBRARIES
 
 catkin_package(
   INCLUDE_DIRS include
@@ -27,6 +28,7 @@ add_library(gcp_core
   src/line_planner.cpp
   src/mlp.cpp
   src/mujoco_sim.cpp
+  src/ompl_planner.cpp
   src/registry.cpp
   src/sac.cpp
   src/snake_maze.cpp
@@ -36,9 +38,10 @@ add_library(gcp_core
   src/yaml_util.cpp
 )
 target_include_directories(gcp_core PUBLIC include)
+target_include_directories(gcp_core SYSTEM PUBLIC ${OMPL_INCLUDE_DIRS})
 target_compile_features(gcp_core PUBLIC cxx_std_17)
 target_compile_definitions(gcp_core PRIVATE GCP_CORE_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/config")
-target_link_libraries(gcp_core PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX yaml-cpp mujoco::mujoco)
+target_link_libraries(gcp_core PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX yaml-cpp mujoco::mujoco ${OMPL_LIBRARIES})
 
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(gcp_core_tests
@@ -49,6 +52,7 @@ if(CATKIN_ENABLE_TESTING)
     test/test_cartpole.cpp
     test/test_humanoid.cpp
     test/test_planner.cpp
+    test/test_ompl.cpp
     test/test_xgc.cpp
     test/test_replay.cpp
     test/test_tabular.cpp

@@ -3,6 +3,7 @@
 // plan_path, next_goals). The learning is gcp_core's Trainer, the episode loop gcp_core's runEpisode.
 //   ~mode (string, execute)      train | execute
 //   ~planner (string, service)   service: plans from planner_node; local: the core planner in this process
+//   ~planner_type (string, "")  graph | line | ompl instead of the YAML's planner.type (the local planner)
 //   ~listeners (int, 0)          wait until this many nodes subscribe to goal_switch (a recorder, a test)
 //   ~linger (bool, false)        stay up when done, keeping the latched status (tests); else exit
 //  train (writes the run folder gcp_train writes):
@@ -69,6 +70,9 @@ void runNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
     if (!std::filesystem::exists(dir / "config.yaml")) throw core::UsageError(run + " has no config.yaml; is it a gcp_train run folder?");
     cfg = core::TrainConfig::fromYaml(core::loadYamlFile((dir / "config.yaml").string()));
   }
+  std::string planner_type;
+  pnh.param<std::string>("planner_type", planner_type, "");
+  core::selectPlanner(cfg.env_config, planner_type);  // the local planner's type (graph | line | ompl)
   const std::unique_ptr<core::Env> probe = core::makeEnv(cfg.env_config);
   std::unique_ptr<core::Planner> remote;
   if (planner == "service") remote = std::make_unique<RosPlanner>(nh, probe->goalDim());

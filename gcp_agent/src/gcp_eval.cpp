@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "cli.h"
+#include "gcp_core/env/registry.h"
 #include "gcp_core/train/trainer.h"
 #include "gcp_core/util/yaml_util.h"
 
@@ -27,8 +28,9 @@ int main(int argc, char** argv) {
                             {"cases", "CSV with columns start and goal (default: the environment's evaluation set)"},
                             {"checkpoint", "checkpoint file (default RUN/checkpoint.bin)"},
                             {"out", "folder for per-case results and trajectories (default RUN/eval_<cases>)"},
-                            {"episodes", "episodes per case (default 1 if deterministic, else the run's eval_episodes)"}},
-                           "usage: gcp_eval --run DIR [--cases FILE.csv] [--out DIR]");
+                            {"episodes", "episodes per case (default 1 if deterministic, else the run's eval_episodes)"},
+                            {"planner", "graph | line | ompl: plan with this instead of the run's planner"}},
+                           "usage: gcp_eval --run DIR [--cases FILE.csv] [--planner TYPE] [--out DIR]");
     if (args.help()) {
       std::cout << args.usage();
       return 0;
@@ -37,6 +39,8 @@ int main(int argc, char** argv) {
     const fs::path run = args.get("run");
     if (!fs::exists(run / "config.yaml")) throw core::UsageError(run.string() + " has no config.yaml; is it a gcp_train run folder?");
     core::TrainConfig cfg = core::TrainConfig::fromYaml(core::loadYamlFile((run / "config.yaml").string()));
+    const std::string planner = args.get("planner", "");
+    core::selectPlanner(cfg.env_config, planner);
     core::Trainer t(cfg);
     const std::string ckpt = args.get("checkpoint", (run / "checkpoint.bin").string());
     const long step = core::loadCheckpoint(ckpt, t.sac());
@@ -44,7 +48,9 @@ int main(int argc, char** argv) {
     const auto cases = args.has("cases") ? core::readCases(args.get("cases"), env) : env.evalCases();
     const int per_case = static_cast<int>(args.getLong("episodes", t.episodesPerCase()));
     if (per_case < 1) throw core::UsageError("--episodes must be >= 1");
-    const fs::path out = args.get("out", (run / ("eval_" + (args.has("cases") ? fs::path(args.get("cases")).stem().string() : "set"))).string());
+    const fs::path out = args.get("out", (run / ("eval_" + (args.has("cases") ? fs::path(args.get("cases")).stem().string() : "set") +
+                                                 (planner.empty() ? "" : "_" + planner)))
+                                             .string());
     fs::create_directories(out);
 
     std::vector<core::EpisodeOutcome> outcomes;

@@ -2,6 +2,7 @@
 #include <iostream>
 
 #include "cli.h"
+#include "gcp_core/env/registry.h"
 #include "gcp_core/train/trainer.h"
 #include "gcp_core/util/yaml_util.h"
 
@@ -19,7 +20,8 @@ int main(int argc, char** argv) {
                             {"threads", "threads for the network maths (default 1)"},
                             {"random-steps", "uniform random actions first (default 5000)"},
                             {"eval-every", "evaluation period in steps (default 5000)"},
-                            {"transitions", "true: also write transitions.csv, every stored step (default false)"}},
+                            {"transitions", "true: also write transitions.csv, every stored step (default false)"},
+                            {"planner", "graph | line | ompl (default: the environment's planner.type)"}},
                            "usage: gcp_train --out DIR [--env NAME] [--agent NAME] [--seed N] [--steps N] [...]");
     if (args.help()) {
       std::cout << args.usage();
@@ -38,7 +40,8 @@ int main(int argc, char** argv) {
     if (args.has("random-steps")) over["random_steps"] = args.getLong("random-steps", 0);
     if (args.has("eval-every")) over["eval_every"] = args.getLong("eval-every", 0);
     if (args.has("her")) over["her"]["mode"] = args.get("her");
-    const auto cfg = core::TrainConfig::resolve(args.get("env", "dubins_hallway"), args.get("agent", "gcp2"), over);
+    auto cfg = core::TrainConfig::resolve(args.get("env", "dubins_hallway"), args.get("agent", "gcp2"), over);
+    core::selectPlanner(cfg.env_config, args.get("planner", ""));  // recorded in config.yaml with the environment
     core::Trainer trainer(cfg);
     std::cout << "[gcp_train] env " << cfg.env << " | agent " << cfg.agent << " | seed " << cfg.seed << " | steps " << cfg.steps
               << " | out " << args.get("out") << std::endl;

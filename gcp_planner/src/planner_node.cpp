@@ -1,5 +1,6 @@
 // planner_node: the planner of an environment of gcp_core behind two services.
 //   ~env (string, default dubins_hallway): environment whose YAML names the planner and the map
+//   ~planner_type (string, default ""): graph | line | ompl instead of the YAML's planner.type
 //   ~frame_id (string, default world): frame of the published plan
 // Services: plan_path (gcp_msgs/PlanPath), next_goals (gcp_msgs/NextGoals, one call per batch).
 // Topics: plan (nav_msgs/Path, 2-D goals), plan_markers (visualization_msgs/MarkerArray).
@@ -21,14 +22,18 @@ class PlannerRos {
   PlannerRos(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
     pnh.param<std::string>("env", env_name_, "dubins_hallway");
     pnh.param<std::string>("frame_id", frame_, "world");
-    const YAML::Node cfg = core::loadEnvConfig(env_name_);
+    YAML::Node cfg = core::loadEnvConfig(env_name_);
+    std::string type;
+    pnh.param<std::string>("planner_type", type, "");
+    core::selectPlanner(cfg, type);
     env_ = core::makeEnv(cfg);
     planner_ = core::makePlanner(cfg, *env_);
     path_pub_ = nh.advertise<nav_msgs::Path>("plan", 1, true);
     marker_pub_ = nh.advertise<visualization_msgs::MarkerArray>("plan_markers", 1, true);
     plan_srv_ = nh.advertiseService("plan_path", &PlannerRos::plan, this);
     next_srv_ = nh.advertiseService("next_goals", &PlannerRos::next, this);
-    ROS_INFO("planner_node: %s planner ready (goal dim %d)", env_name_.c_str(), planner_->goalDim());
+    ROS_INFO("planner_node: %s planner (%s) ready (goal dim %d)", env_name_.c_str(), cfg["planner"]["type"].as<std::string>().c_str(),
+             planner_->goalDim());
   }
 
  private:

@@ -11,12 +11,22 @@ namespace gcp::core {
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-std::string point(const Eigen::Ref<const Vector>& p) {
+std::string point(const Eigen::Ref<const Vector>& p) { return formatPoint(p); }
+}  // namespace
+
+std::string formatPoint(const Eigen::Ref<const Vector>& p) {
   std::ostringstream s;
   s << "(" << p[0] << ", " << p[1] << ")";
   return s.str();
 }
-}  // namespace
+
+Matrix dropReachedGoals(const Matrix& goals, const Eigen::Ref<const Vector>& from, double radius, const GridMap& map) {
+  Eigen::Index first = 0;
+  while (first + 1 < goals.cols() && (goals.col(first) - from).norm() < radius &&
+         map.segmentFree(from[0], from[1], goals(0, first + 1), goals(1, first + 1)))
+    ++first;
+  return goals.rightCols(goals.cols() - first);
+}
 
 Matrix Planner::firstGoals(const Matrix& from, const Matrix& final_goals) const {
   Matrix out(goalDim(), from.cols());
@@ -140,14 +150,7 @@ PlanResult GraphPlanner::plan(const Eigen::Ref<const Vector>& from, const Eigen:
   poly.col(0) = from;
   for (std::size_t k = 0; k < route.size(); ++k) poly.col(static_cast<Eigen::Index>(k + 1)) = nodes_.col(route[k]);
   poly.col(poly.cols() - 1) = goal;
-  const Matrix goals = resamplePath(poly, spacing_);
-  // Drop leading goals already reached, but only where the start sees the goal after them: skipping a
-  // waypoint must not turn a corner into a segment through the wall.
-  Eigen::Index first = 0;
-  while (first + 1 < goals.cols() && (goals.col(first) - from).norm() < radius_ &&
-         map_.segmentFree(from[0], from[1], goals(0, first + 1), goals(1, first + 1)))
-    ++first;
-  r.goals = goals.rightCols(goals.cols() - first);
+  r.goals = dropReachedGoals(resamplePath(poly, spacing_), from, radius_, map_);
   r.ok = true;
   return r;
 }

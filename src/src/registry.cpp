@@ -10,6 +10,7 @@
 #include "gcp_core/env/snake_maze.h"
 #include "gcp_core/planner/graph_planner.h"
 #include "gcp_core/planner/line_planner.h"
+#include "gcp_core/planner/ompl_planner.h"
 #include "gcp_core/util/yaml_util.h"
 
 namespace gcp::core {
@@ -59,7 +60,19 @@ std::unique_ptr<Planner> makePlanner(const YAML::Node& c, const Env& env) {
     return std::make_unique<GraphPlanner>(GraphPlanner::fromYaml(p, *env.gridMap(), env.goalRadius()));
   }
   if (type == "line") return std::make_unique<LinePlanner>(LinePlanner::fromYaml(p, env.goalDim(), env.goalRadius()));
-  throw UsageError("unknown planner type '" + type + "'; expected graph or line");
+  if (type == "ompl") {
+    if (env.gridMap() == nullptr) throw UsageError("planner type 'ompl' needs a 2-D map environment");
+    return std::make_unique<OmplPlanner>(OmplPlanner::fromYaml(
+        c["ompl"], *env.gridMap(), as<double>(need(p, "goal_spacing", "env.planner"), "env.planner.goal_spacing"), env.goalRadius()));
+  }
+  throw UsageError("unknown planner type '" + type + "'; expected graph, line or ompl");
+}
+
+void selectPlanner(YAML::Node& c, const std::string& type) {
+  if (type.empty()) return;
+  if (type != "graph" && type != "line" && type != "ompl") throw UsageError("unknown planner '" + type + "'; expected graph, line or ompl");
+  if (!c["planner"]) throw UsageError("environment YAML has no planner section");
+  c["planner"]["type"] = type;
 }
 
 }  // namespace gcp::core

@@ -41,6 +41,10 @@ planner:
     - [3.75, 2.6]      # 8 branch B up
     - [3.75, 0.9]      # 9 branch B down
   edges: [[0, 1], [1, 2], [2, 3], [3, 4], [4, 5], [1, 6], [1, 7], [3, 8], [3, 9]]
+ompl:                      # used with --planner ompl (gcp_train, gcp_eval) or planner_type:=ompl (launch files)
+  algorithm: RRTConnect    # or PRMstar, RRTstar, LazyPRMstar, BITstar, PRM, RRT
+  time_limit: 0.5          # s per query; no exact path by then: the query fails with a message
+  clearance: 0.15          # planned states keep this from walls (corridors are 0.5 wide)
 eval:
   start: [0.25, 1.75, 0.0]  # x y theta: hallway start, facing along it (+x); 40 steps from the far end
   goals:                   # two up, two down, one straight on

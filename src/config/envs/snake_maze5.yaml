@@ -46,10 +46,10 @@ planner:
     - [1.5, 9.5]
     - [5.5, 9.5]
   edges: [[0, 1], [1, 2], [2, 3], [3, 4], [4, 5], [5, 6], [6, 7], [7, 8], [8, 9]]
-ompl:                     # used with --planner ompl (gcp_train, gcp_eval) or planner_type:=ompl (nodes)
-  algorithm: RRTConnect
-  time_limit: 0.5         # s per query
-  clearance: 0.15
+ompl:                     # used with --planner ompl (gcp_train, gcp_eval) or planner_type:=ompl (launch files)
+  algorithm: RRTConnect   # or PRMstar, RRTstar, LazyPRMstar, BITstar, PRM, RRT
+  time_limit: 0.5         # s per query; no exact path by then: the query fails with a message
+  clearance: 0.15         # planned states keep this from walls
 eval:
   start: [1.5, 1.5]       # x y, at rest: the start of the first corridor
   start_noise: 0.1        # each evaluation episode starts up to 0.1 away in x and y

@@ -1,6 +1,7 @@
 #pragma once
 #include <yaml-cpp/yaml.h>
 
+#include <string>
 #include <vector>
 
 #include "gcp_core/env/grid_map.h"
@@ -37,5 +38,10 @@ class GraphPlanner : public Planner {
 /// Resample a polyline (2 x M, first column = start) into goals: each segment split into
 /// ceil(length / spacing) equal parts (the start itself is not a goal; zero-length hops are skipped).
 Matrix resamplePath(const Matrix& polyline, double spacing);
+/// The goals without the leading ones already within `radius` of `from`, dropped only where `from` sees the
+/// goal after them: skipping a waypoint must not turn a corner into a segment through a wall.
+Matrix dropReachedGoals(const Matrix& goals, const Eigen::Ref<const Vector>& from, double radius, const GridMap& map);
+/// "(x, y)", for planner messages.
+std::string formatPoint(const Eigen::Ref<const Vector>& p);
 
 }  // namespace gcp::core
