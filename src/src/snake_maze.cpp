@@ -14,7 +14,7 @@ std::string fmt2(double x, double y) {
 }
 
 /// MJCF for a point mass in the map's walls: one box per horizontal run of wall cells.
-std::string mazeXml(const std::string& name, const GridMap& map, double ball_radius, double density, double timestep,
+std::string mazeXml(const std::string& name, const GridMap& map, double ball_radius, double mass, double timestep,
                     double gear, double damping) {
   std::ostringstream x;
   const double c = map.cellSize(), w = map.width(), h = map.height(), wall_h = 0.5 * c;
@@ -40,7 +40,7 @@ std::string mazeXml(const std::string& name, const GridMap& map, double ball_rad
   x << "    <body name=\"ball\" pos=\"0 0 " << ball_radius << "\">\n"
     << "      <joint name=\"ball_x\" type=\"slide\" axis=\"1 0 0\" damping=\"" << damping << "\"/>\n"
     << "      <joint name=\"ball_y\" type=\"slide\" axis=\"0 1 0\" damping=\"" << damping << "\"/>\n"
-    << "      <geom name=\"ball\" type=\"sphere\" size=\"" << ball_radius << "\" density=\"" << density << "\" rgba=\"0 .3 1 1\"/>\n"
+    << "      <geom name=\"ball\" type=\"sphere\" size=\"" << ball_radius << "\" mass=\"" << mass << "\" rgba=\"0 .3 1 1\"/>\n"
     << "    </body>\n"
     << "  </worldbody>\n"
     << "  <actuator>\n"
@@ -59,7 +59,7 @@ SnakeMaze::SnakeMaze(const YAML::Node& c) {
                  m["cell_size"] ? as<double>(m["cell_size"], "env.map.cell_size") : 1.0);
   const auto b = need(c, "ball", "env");
   ball_radius_ = as<double>(need(b, "radius", "env.ball"), "env.ball.radius");
-  const double density = as<double>(need(b, "density", "env.ball"), "env.ball.density");
+  const double mass = as<double>(need(b, "mass", "env.ball"), "env.ball.mass");
   const auto d = need(c, "dynamics", "env");
   const double timestep = as<double>(need(d, "timestep", "env.dynamics"), "env.dynamics.timestep");
   substeps_ = as<int>(need(d, "substeps", "env.dynamics"), "env.dynamics.substeps");
@@ -67,7 +67,7 @@ SnakeMaze::SnakeMaze(const YAML::Node& c) {
   const double damping = as<double>(need(d, "damping", "env.dynamics"), "env.dynamics.damping");
   max_speed_ = as<double>(need(d, "max_speed", "env.dynamics"), "env.dynamics.max_speed");
   if (!(ball_radius_ > 0) || ball_radius_ >= 0.5 * map_.cellSize()) throw UsageError("env.ball.radius must be in (0, cell_size / 2)");
-  if (!(density > 0)) throw UsageError("env.ball.density must be positive");
+  if (!(mass > 0)) throw UsageError("env.ball.mass must be positive");
   if (!(timestep > 0)) throw UsageError("env.dynamics.timestep must be positive");
   if (substeps_ < 1) throw UsageError("env.dynamics.substeps must be >= 1");
   if (!(max_speed_ > 0)) throw UsageError("env.dynamics.max_speed must be positive");
@@ -85,7 +85,7 @@ SnakeMaze::SnakeMaze(const YAML::Node& c) {
       throw UsageError("env.eval.start " + fmt2(ec.start[0], ec.start[1]) + " is within start_margin + start_noise of a wall");
     if (!map_.free(ec.goal[0], ec.goal[1])) throw UsageError("env.eval goal " + fmt2(ec.goal[0], ec.goal[1]) + " is in a wall");
   }
-  xml_ = mazeXml(name_, map_, ball_radius_, density, timestep, gear, damping);
+  xml_ = mazeXml(name_, map_, ball_radius_, mass, timestep, gear, damping);
   sim_ = MujocoSim::fromXmlString(xml_, name_);
   goal_ = Vector::Zero(2);
   place(eval_.empty() ? map_.width() / 2 : eval_[0].start[0], eval_.empty() ? map_.height() / 2 : eval_[0].start[1]);

@@ -32,7 +32,7 @@ TEST(SnakeMaze, SizesAndModel) {
   EXPECT_DOUBLE_EQ(mm->opt.timestep, 0.01);
   EXPECT_DOUBLE_EQ(mm->actuator_gear[0], 100.0);
   EXPECT_DOUBLE_EQ(mm->dof_damping[0], 1.0);
-  EXPECT_NEAR(mm->body_mass[m.env.sim().bodyId("ball")], 4.0 / 3.0 * M_PI * 1e-3 * 1000, 1e-9);
+  EXPECT_DOUBLE_EQ(mm->body_mass[m.env.sim().bodyId("ball")], 1.0);
   // wall cells merge into one box per run in a row: the top and bottom rows are one run, the other 9 rows two
   int walls = 0;
   for (int g = 0; g < mm->ngeom; ++g) walls += mm->geom_type[g] == mjGEOM_BOX;
@@ -55,7 +55,7 @@ TEST(SnakeMaze, SizesAndModel) {
 TEST(SnakeMaze, FullThrustReachesTheSpeedLimitAndStaysThere) {
   Maze m;
   m.env.resetTo(v2(1.5f, 1.5f), v2(5.5f, 9.5f));
-  // 100 N on 4.19 kg: 10 m/s after about 0.42 s
+  // 100 N on 1 kg (less the damping's 1 N per m/s): 9.5 m/s after about 0.1 s
   int steps_to_limit = -1;
   double max_v = 0;
   for (int t = 0; t < 50; ++t) {
@@ -64,8 +64,8 @@ TEST(SnakeMaze, FullThrustReachesTheSpeedLimitAndStaysThere) {
     if (steps_to_limit < 0 && r.obs[2] > 9.5f) steps_to_limit = t + 1;
     EXPECT_NEAR(r.obs[1], 1.5f, 1e-5);
   }
-  EXPECT_GE(steps_to_limit, 38);
-  EXPECT_LE(steps_to_limit, 46);
+  EXPECT_GE(steps_to_limit, 9);
+  EXPECT_LE(steps_to_limit, 12);
   EXPECT_LE(max_v, 10.0 + 100.0 / m.env.sim().model()->body_mass[1] * 0.01 + 1e-9);
   // the ball stops at the east wall (x = 6 minus its radius), never inside it
   StepResult r;
@@ -78,11 +78,13 @@ TEST(SnakeMaze, FullThrustReachesTheSpeedLimitAndStaysThere) {
 TEST(SnakeMaze, RandomActionsNeverEnterAWall) {
   Maze m;
   Rng rng(5);
-  for (int ep = 0; ep < 5; ++ep) {
+  for (int ep = 0; ep < 10; ++ep) {
     m.env.reset(rng);
-    for (int t = 0; t < 400; ++t) {
+    for (int t = 0; t < 1000; ++t) {
       const StepResult r = m.env.step(v2(static_cast<float>(rng.uniform(-1, 1)), static_cast<float>(rng.uniform(-1, 1))));
-      ASSERT_TRUE(m.env.map().freeWithMargin(r.obs[0], r.obs[1], 0.05)) << "ball at (" << r.obs[0] << ", " << r.obs[1] << ")";
+      // MuJoCo's soft contacts let the ball sink into a wall by part of its radius (0.1) at 10 m/s, never so far
+      // that its centre, the achieved goal the planners are asked about, leaves free space
+      ASSERT_TRUE(m.env.map().freeWithMargin(r.obs[0], r.obs[1], 0.01)) << "ball at (" << r.obs[0] << ", " << r.obs[1] << ")";
       ASSERT_LE(std::abs(r.obs[2]), 10.3f);
       if (r.terminal) break;
     }

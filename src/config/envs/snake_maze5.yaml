@@ -1,7 +1,9 @@
 # SnakeMaze5 (paper sec. 5.1): a MuJoCo point mass in a serpentine maze of five corridors (unit cells, one cell
 # wide, walls one cell thick). The route from the start area (bottom-left) to the hardest goal (top-right) runs
-# 28 along the corridors. The velocity limit is 10 instead of the usual 5 (paper footnote): at 10 the ball needs
-# about 2 to stop (gear 100 on a 4.19 kg ball), so turns have to be anticipated.
+# 28 along the corridors. The velocity limit is 10 instead of the usual 5 (paper footnote): at 10 the 1 kg ball
+# needs 0.5 to stop under the full 100 N (at 5: 0.125), so turns in the 1-wide corridors have to be anticipated.
+# At full speed the route takes 280 steps; the paper reports 335 for GCP-2 in its maze. (A 4.19 kg ball, density
+# 1000 at radius 0.1, needed 2 to stop and did not learn within 60k steps: runs/snake_maze5_heavy_ball.)
 name: snake_maze5
 type: point_maze          # the environment class; a new maze only needs a new map and graph
 map:
@@ -21,7 +23,7 @@ map:
     #######
 ball:
   radius: 0.1
-  density: 1000           # mass 4.19 kg
+  mass: 1.0               # kg: 100 m/s^2 at full thrust
 dynamics:
   timestep: 0.01          # MuJoCo step (s)
   substeps: 1             # MuJoCo steps per environment step; goals are checked after each

@@ -14,7 +14,7 @@ namespace gcp::core {
 /// bottom-left corner.
 class SnakeMaze : public Env {
  public:
-  /// Keys: map, ball (radius, density), dynamics (timestep, substeps, gear, damping, max_speed), goal_radius,
+  /// Keys: map, ball (radius, mass), dynamics (timestep, substeps, gear, damping, max_speed), goal_radius,
   /// max_episode_steps, start_margin, eval (start, goals, start_noise).
   explicit SnakeMaze(const YAML::Node& config);
 
