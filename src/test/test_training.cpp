@@ -159,3 +159,36 @@ TEST(Training, ExternalStepSourceGivesTheSameRunAndTransitions) {
   EXPECT_EQ(std::count(tr.begin(), tr.end(), '\n'), 2);
   for (const auto& d : {a, b}) fs::remove_all(d);
 }
+
+TEST(Training, EveryEnvironmentTrainsAndEvaluatesTheSameForASeed) {
+  for (const char* env : {"snake_maze5", "gc_cartpole", "gc_humanoid_walk"}) {
+    YAML::Node over;
+    over["seed"] = 2;
+    over["steps"] = 400;
+    over["random_steps"] = 200;
+    over["eval_every"] = 200;
+    over["eval_episodes"] = 2;
+    over["sac"]["hidden"] = std::vector<int>{32, 32};
+    over["sac"]["batch_size"] = 32;
+    const TrainConfig cfg = TrainConfig::resolve(env, "gcp2", over);
+    const fs::path a = tmpdir(std::string("ea_") + env), b = tmpdir(std::string("eb_") + env);
+    std::ostringstream log;
+    Trainer(cfg).run(a.string(), log);
+    Trainer(cfg).run(b.string(), log);
+    const std::string ea = slurp(a / "eval.csv");
+    EXPECT_EQ(std::count(ea.begin(), ea.end(), '\n'), 4) << env;  // header + steps 0, 200, 400
+    EXPECT_EQ(ea, slurp(b / "eval.csv")) << env;
+    EXPECT_EQ(slurp(a / "checkpoint.bin"), slurp(b / "checkpoint.bin")) << env;
+    if (std::string(env) == "gc_humanoid_walk") {
+      // an untrained humanoid falls in every evaluation episode: each return holds the fall reward
+      std::stringstream in(ea);
+      std::string line;
+      std::getline(in, line);
+      while (std::getline(in, line)) {
+        const auto f3 = line.find(',', line.find(',', line.find(',') + 1) + 1);
+        EXPECT_LE(std::stod(line.substr(f3 + 1)), -9.0) << line;
+      }
+    }
+    for (const auto& d : {a, b}) fs::remove_all(d);
+  }
+}
