@@ -16,6 +16,13 @@ bool Env::reached(const Eigen::Ref<const Matrix>& path, const Eigen::Ref<const V
   return false;
 }
 
+void Env::endGoalTerminalStep(StepResult& r, int t) const {
+  const bool hit = reached(r.achieved_path, envGoal());
+  r.reward = hit ? 1.f : 0.f;
+  r.terminal = hit;
+  r.truncated = !hit && t >= maxEpisodeSteps();
+}
+
 DubinsHallway::DubinsHallway(const YAML::Node& c) {
   const auto m = need(c, "map", "env");
   map_ = GridMap(as<std::string>(need(m, "grid", "env.map"), "env.map.grid"),
@@ -113,12 +120,8 @@ StepResult DubinsHallway::step(const Vector& action) {
     r.achieved_path(1, k) = static_cast<float>(y_);
   }
   th_ = std::remainder(th_, 2.0 * M_PI);
-  ++t_;
   r.obs = observation();
-  const bool hit = reached(r.achieved_path, goal_);
-  r.reward = hit ? 1.f : 0.f;
-  r.terminal = hit;
-  r.truncated = !hit && t_ >= max_steps_;
+  endGoalTerminalStep(r, ++t_);
   return r;
 }
 

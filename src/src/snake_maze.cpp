@@ -145,12 +145,8 @@ StepResult SnakeMaze::step(const Vector& action) {
     r.achieved_path(0, k) = static_cast<float>(d->qpos[0]);
     r.achieved_path(1, k) = static_cast<float>(d->qpos[1]);
   }
-  ++t_;
   r.obs = observation();
-  const bool hit = reached(r.achieved_path, goal_);
-  r.reward = hit ? 1.f : 0.f;
-  r.terminal = hit;
-  r.truncated = !hit && t_ >= max_steps_;
+  endGoalTerminalStep(r, ++t_);
   return r;
 }
 

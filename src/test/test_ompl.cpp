@@ -22,9 +22,12 @@ Vector p2(float x, float y) { return (Vector(2) << x, y).finished(); }
 /// A shipped 2-D environment and its `ompl:` settings (defaults where the YAML has none).
 struct MapEnv {
   explicit MapEnv(const std::string& name) : cfg(loadEnvConfig(name)), env(makeEnv(cfg)), map(*env->gridMap()) {}
-  OmplPlanner planner(const std::string& algorithm = "") const {
+  /// The YAML's planner, with another algorithm, time limit or clearance where given.
+  OmplPlanner planner(const std::string& algorithm = "", double time_limit = -1, double clearance = -1) const {
     YAML::Node ompl = YAML::Clone(cfg["ompl"]);
     if (!algorithm.empty()) ompl["algorithm"] = algorithm;
+    if (time_limit >= 0) ompl["time_limit"] = time_limit;
+    if (clearance >= 0) ompl["clearance"] = clearance;
     return OmplPlanner::fromYaml(ompl, map, spacing, radius);
   }
   YAML::Node cfg;
@@ -102,11 +105,7 @@ TEST(OmplPlanner, SelectsThePlannerByName) {
   EXPECT_GE(planRandom(m, m.planner("PRMstar"), 20, 11, "PRMstar on snake_maze5"), 19);
   // every offered planner, and the starred spellings, plan wall-free paths (the optimising ones use the full limit)
   for (const std::string algorithm : {"RRT", "RRT*", "BIT*", "PRM", "PRM*", "LazyPRMstar"}) {
-    YAML::Node ompl = YAML::Clone(m.cfg["ompl"]);
-    ompl["algorithm"] = algorithm;
-    ompl["time_limit"] = 0.2;
-    const OmplPlanner planner = OmplPlanner::fromYaml(ompl, m.map, m.spacing, m.radius);
-    EXPECT_GE(planRandom(m, planner, 3, 13, algorithm + " on snake_maze5"), 3) << algorithm;
+    EXPECT_GE(planRandom(m, m.planner(algorithm, 0.2), 3, 13, algorithm + " on snake_maze5"), 3) << algorithm;
   }
 }
 
@@ -136,11 +135,7 @@ TEST(OmplPlanner, NeverCrossesAWallEvenWithoutClearance) {
   // reuses such an edge: the planner's motion check is exact against walls instead.
   const MapEnv m("snake_maze5");
   for (const std::string algorithm : {"RRTConnect", "LazyPRMstar"}) {
-    YAML::Node ompl = YAML::Clone(m.cfg["ompl"]);
-    ompl["algorithm"] = algorithm;
-    ompl["clearance"] = 0.0;
-    const OmplPlanner planner = OmplPlanner::fromYaml(ompl, m.map, m.spacing, m.radius);
-    EXPECT_GE(planRandom(m, planner, 100, 17, algorithm + " without clearance on snake_maze5"), 97) << algorithm;
+    EXPECT_GE(planRandom(m, m.planner(algorithm, -1, 0.0), 100, 17, algorithm + " without clearance on snake_maze5"), 97) << algorithm;
   }
 }
 

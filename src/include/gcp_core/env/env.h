@@ -81,6 +81,11 @@ class Env {
   virtual Eigen::Vector4d agentPose() const = 0;
   /// The 2-D occupancy map, for environments that have one (walls for markers and planners).
   virtual const GridMap* gridMap() const { return nullptr; }
+
+ protected:
+  /// The end of step number `t` (from 1) where reaching the goal ends the episode: reward 1 and terminal when
+  /// a sub-step of r.achieved_path reached the goal, else truncated once t reaches the time limit.
+  void endGoalTerminalStep(StepResult& r, int t) const;
 };
 
 }  // namespace gcp::core
