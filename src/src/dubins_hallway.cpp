@@ -16,11 +16,11 @@ bool Env::reached(const Eigen::Ref<const Matrix>& path, const Eigen::Ref<const V
   return false;
 }
 
-void Env::endGoalTerminalStep(StepResult& r, int t) const {
+void Env::endGoalTerminalStep(StepResult& r, int t, int limit) const {
   const bool hit = reached(r.achieved_path, envGoal());
   r.reward = hit ? 1.f : 0.f;
   r.terminal = hit;
-  r.truncated = !hit && t >= maxEpisodeSteps();
+  r.truncated = !hit && t >= limit;
 }
 
 DubinsHallway::DubinsHallway(const YAML::Node& c) {
@@ -121,7 +121,7 @@ StepResult DubinsHallway::step(const Vector& action) {
   }
   th_ = std::remainder(th_, 2.0 * M_PI);
   r.obs = observation();
-  endGoalTerminalStep(r, ++t_);
+  endGoalTerminalStep(r, ++t_, max_steps_);
   return r;
 }
 

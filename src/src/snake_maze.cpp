@@ -73,6 +73,8 @@ SnakeMaze::SnakeMaze(const YAML::Node& c) {
   if (!(max_speed_ > 0)) throw UsageError("env.dynamics.max_speed must be positive");
   radius_ = as<float>(need(c, "goal_radius", "env"), "env.goal_radius");
   max_steps_ = as<int>(need(c, "max_episode_steps", "env"), "env.max_episode_steps");
+  train_steps_ = c["train_episode_steps"] ? as<int>(c["train_episode_steps"], "env.train_episode_steps") : max_steps_;
+  if (max_steps_ < 1 || train_steps_ < 1) throw UsageError("env.max_episode_steps and env.train_episode_steps must be >= 1");
   margin_ = c["start_margin"] ? as<double>(c["start_margin"], "env.start_margin") : ball_radius_;
   if (margin_ < ball_radius_) throw UsageError("env.start_margin must be at least the ball radius");
   const auto e = need(c, "eval", "env");
@@ -97,6 +99,7 @@ void SnakeMaze::place(double x, double y) {
   sim_.data()->qpos[1] = y;
   mj_forward(sim_.model(), sim_.data());
   t_ = 0;
+  limit_ = max_steps_;
 }
 
 Vector SnakeMaze::sampleFree(Rng& rng, double margin) const {
@@ -111,6 +114,7 @@ void SnakeMaze::reset(Rng& rng) {
   const Vector s = sampleFree(rng, margin_);
   goal_ = sampleFree(rng, margin_);
   place(s[0], s[1]);
+  limit_ = train_steps_;
 }
 
 void SnakeMaze::resetTo(const Vector& start, const Vector& goal) {
@@ -146,7 +150,7 @@ StepResult SnakeMaze::step(const Vector& action) {
     r.achieved_path(1, k) = static_cast<float>(d->qpos[1]);
   }
   r.obs = observation();
-  endGoalTerminalStep(r, ++t_);
+  endGoalTerminalStep(r, ++t_, limit_);
   return r;
 }
 

@@ -115,6 +115,16 @@ TEST(SnakeMaze, GoalIsTerminalAndRewardedOnlyWithinTheRadius) {
   for (int k = 0; k < m.env.maxEpisodeSteps(); ++k) r = m.env.step(v2(0.f, 0.f));
   EXPECT_TRUE(r.truncated);
   EXPECT_FALSE(r.terminal);
+  // training draws end at their own, shorter limit
+  Rng rng(1);
+  m.env.reset(rng);
+  int steps = 0;
+  do {
+    r = m.env.step(v2(0.f, 0.f));
+    ++steps;
+  } while (!r.truncated && !r.terminal && steps < 2000);
+  EXPECT_EQ(steps, m.env.trainEpisodeSteps());
+  EXPECT_LT(m.env.trainEpisodeSteps(), m.env.maxEpisodeSteps());
 }
 
 TEST(SnakeMaze, SameSeedSameEpisode) {

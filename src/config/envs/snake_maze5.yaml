@@ -31,7 +31,8 @@ dynamics:
   damping: 1
   max_speed: 10           # |vx|, |vy| clipped to this before each MuJoCo step
 goal_radius: 0.45
-max_episode_steps: 1000
+max_episode_steps: 1000    # evaluation episodes (the route takes 280 steps at full speed)
+train_episode_steps: 300   # training episodes (random start and goal): more, shorter episodes
 start_margin: 0.15        # training starts and goals keep this distance from walls
 planner:
   type: graph

@@ -84,8 +84,8 @@ class Env {
 
  protected:
   /// The end of step number `t` (from 1) where reaching the goal ends the episode: reward 1 and terminal when
-  /// a sub-step of r.achieved_path reached the goal, else truncated once t reaches the time limit.
-  void endGoalTerminalStep(StepResult& r, int t) const;
+  /// a sub-step of r.achieved_path reached the goal, else truncated once t reaches `limit`.
+  void endGoalTerminalStep(StepResult& r, int t, int limit) const;
 };
 
 }  // namespace gcp::core

@@ -15,14 +15,17 @@ namespace gcp::core {
 class SnakeMaze : public Env {
  public:
   /// Keys: map, ball (radius, mass), dynamics (timestep, substeps, gear, damping, max_speed), goal_radius,
-  /// max_episode_steps, start_margin, eval (start, goals, start_noise).
+  /// max_episode_steps (evaluation and given starts), train_episode_steps (training draws; default the same),
+  /// start_margin, eval (start, goals, start_noise).
   explicit SnakeMaze(const YAML::Node& config);
 
   std::string name() const override { return name_; }
   int obsDim() const override { return 4; }
   int goalDim() const override { return 2; }
   int actionDim() const override { return 2; }
+  /// The time limit of evaluation episodes; training episodes end at train_episode_steps.
   int maxEpisodeSteps() const override { return max_steps_; }
+  int trainEpisodeSteps() const { return train_steps_; }
   int startDim() const override { return 2; }
   std::string startConvention() const override { return "x y"; }
 
@@ -64,7 +67,7 @@ class SnakeMaze : public Env {
   std::string xml_;
   MujocoSim sim_;
   double ball_radius_, max_speed_, margin_, start_noise_ = 0;
-  int substeps_, max_steps_, t_ = 0;
+  int substeps_, max_steps_, train_steps_, limit_, t_ = 0;
   float radius_;
   std::vector<EvalCase> eval_;
   Vector goal_;
