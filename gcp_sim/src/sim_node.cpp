@@ -4,7 +4,7 @@
 //                                   realtime: steps at ~rate Hz holding the last action
 //   ~rate (double, 10)              steps per second in realtime mode
 //   ~seed (int, 0)                  seed of the training start/goal draws (the trainer's env stream)
-//   ~dt (double, 0.1)               simulated seconds per step, published on /clock
+//   ~dt (double)                    simulated seconds per step, published on /clock (default: the environment's)
 //   ~frame_id (string, world)       fixed frame; the agent frame is "agent"
 // Topics: state (gcp_msgs/State, out), action (gcp_msgs/Action, in), /clock, tf world -> agent,
 // markers (visualization_msgs/MarkerArray: walls and goal). Service: reset (gcp_msgs/Reset).
@@ -36,14 +36,15 @@ class SimRos {
     pnh.param<std::string>("mode", mode, "lockstep");
     pnh.param<std::string>("frame_id", frame_, "world");
     pnh.param("seed", seed, 0);
-    pnh.param("dt", dt_, 0.1);
     double rate = 10;
     pnh.param("rate", rate, 10.0);
     if (mode != "lockstep" && mode != "realtime") throw core::UsageError("~mode must be lockstep or realtime, got '" + mode + "'");
     if (seed < 0) throw core::UsageError("~seed must be >= 0");
-    if (!(rate > 0) || !(dt_ > 0)) throw core::UsageError("~rate and ~dt must be positive");
+    if (!(rate > 0)) throw core::UsageError("~rate must be positive");
     realtime_ = mode == "realtime";
     env_ = core::makeEnv(core::loadEnvConfig(env_name));
+    pnh.param("dt", dt_, env_->stepSeconds());
+    if (!(dt_ > 0)) throw core::UsageError("~dt must be positive");
     rng_ = core::RunRngs(static_cast<std::uint64_t>(seed)).env;
     state_pub_ = nh.advertise<gcp_msgs::State>("state", 10);
     clock_pub_ = nh.advertise<rosgraph_msgs::Clock>("/clock", 10);

@@ -68,6 +68,8 @@ void checkSim(const std::string& ns, int steps) {
     for (Eigen::Index i = 0; i < r.obs.size(); ++i) ASSERT_EQ(s.observation[i], r.obs[i]) << ns << " step " << t << " value " << i;
     ASSERT_EQ(s.reward, r.reward);
     ASSERT_EQ(s.terminal, r.terminal);
+    // /clock advances by the environment's own step time (0.01 s for the maze, 0.02 cart-pole, 0.015 humanoid)
+    EXPECT_NEAR((s.header.stamp - reset.response.state.header.stamp).toSec(), (t + 1) * env->stepSeconds(), 1e-6) << ns;
     if (r.terminal || r.truncated) return;  // the sim takes no action after an episode's end
   }
 }

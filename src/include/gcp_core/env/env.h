@@ -77,6 +77,8 @@ class Env {
   /// Scale of goal differences (goal - achieved goal) in the network input; the goal scale by default.
   virtual Vector goalDeltaScale() const { return goalScale(); }
 
+  /// Simulated seconds per environment step (what sim_node advances /clock by).
+  virtual double stepSeconds() const { return 0.1; }
   /// Pose of the agent for visualisation (x, y, z, yaw).
   virtual Eigen::Vector4d agentPose() const = 0;
   /// The 2-D occupancy map, for environments that have one (walls for markers and planners).

@@ -47,6 +47,7 @@ class GcCartpole : public Env {
   Vector goalScale() const override;
   Vector goalDeltaScale() const override;
 
+  double stepSeconds() const override { return tau_; }
   Eigen::Vector4d agentPose() const override { return {x_, 0.0, 0.0, 0.0}; }
   /// Full state (x, xdot, theta, thetadot).
   Eigen::Vector4d state() const { return {x_, xdot_, th_, thdot_}; }

@@ -49,6 +49,7 @@ class GcHumanoid : public Env {
   Vector goalScale() const override { return Vector::Constant(2, static_cast<float>(target_range_)); }
   Vector goalDeltaScale() const override { return Vector::Constant(2, 1.f); }
 
+  double stepSeconds() const override { return sim_.model()->opt.timestep * frame_skip_; }
   Eigen::Vector4d agentPose() const override;
   const MujocoSim& sim() const { return sim_; }
   const std::string& modelPath() const { return path_; }

@@ -49,6 +49,7 @@ class SnakeMaze : public Env {
   Vector goalScale() const override;
   Vector goalDeltaScale() const override;
 
+  double stepSeconds() const override { return sim_.model()->opt.timestep * substeps_; }
   Eigen::Vector4d agentPose() const override;
   const GridMap* gridMap() const override { return &map_; }
   const GridMap& map() const { return map_; }
