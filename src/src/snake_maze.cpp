@@ -14,12 +14,15 @@ std::string fmt2(double x, double y) {
 }
 
 /// MJCF for a point mass in the map's walls: one box per horizontal run of wall cells.
-std::string mazeXml(const std::string& name, const GridMap& map, double ball_radius, double mass, double timestep,
-                    double gear, double damping) {
+std::string mazeXml(const std::string& name, const GridMap& map, double ball_radius, double mass, double friction,
+                    double timestep, double gear, double damping) {
   std::ostringstream x;
   const double c = map.cellSize(), w = map.width(), h = map.height(), wall_h = 0.5 * c;
   x << "<mujoco model=\"" << name << "\">\n"
     << "  <option timestep=\"" << timestep << "\" gravity=\"0 0 0\"/>\n"
+    // a contact takes the larger friction and condim of its two geoms: set both on every geom
+    << "  <default><geom " << (friction > 0 ? "friction=\"" + std::to_string(friction) + " 0.005 0.0001\"" : std::string("condim=\"1\""))
+    << "/></default>\n"
     << "  <worldbody>\n"
     << "    <geom name=\"floor\" type=\"plane\" pos=\"" << w / 2 << " " << h / 2 << " 0\" size=\"" << w / 2 << " " << h / 2
     << " 0.1\" contype=\"0\" conaffinity=\"0\" rgba=\".9 .9 .9 1\"/>\n";
@@ -60,6 +63,8 @@ SnakeMaze::SnakeMaze(const YAML::Node& c) {
   const auto b = need(c, "ball", "env");
   ball_radius_ = as<double>(need(b, "radius", "env.ball"), "env.ball.radius");
   const double mass = as<double>(need(b, "mass", "env.ball"), "env.ball.mass");
+  const double friction = b["friction"] ? as<double>(b["friction"], "env.ball.friction") : 1.0;
+  if (friction < 0) throw UsageError("env.ball.friction must be >= 0 (0: frictionless walls)");
   const auto d = need(c, "dynamics", "env");
   const double timestep = as<double>(need(d, "timestep", "env.dynamics"), "env.dynamics.timestep");
   substeps_ = as<int>(need(d, "substeps", "env.dynamics"), "env.dynamics.substeps");
@@ -87,7 +92,7 @@ SnakeMaze::SnakeMaze(const YAML::Node& c) {
       throw UsageError("env.eval.start " + fmt2(ec.start[0], ec.start[1]) + " is within start_margin + start_noise of a wall");
     if (!map_.free(ec.goal[0], ec.goal[1])) throw UsageError("env.eval goal " + fmt2(ec.goal[0], ec.goal[1]) + " is in a wall");
   }
-  xml_ = mazeXml(name_, map_, ball_radius_, mass, timestep, gear, damping);
+  xml_ = mazeXml(name_, map_, ball_radius_, mass, friction, timestep, gear, damping);
   sim_ = MujocoSim::fromXmlString(xml_, name_);
   goal_ = Vector::Zero(2);
   place(eval_.empty() ? map_.width() / 2 : eval_[0].start[0], eval_.empty() ? map_.height() / 2 : eval_[0].start[1]);
