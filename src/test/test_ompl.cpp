@@ -144,7 +144,7 @@ TEST(OmplPlanner, ReadsItsYamlSection) {
   const OmplPlanner p = m.planner();
   EXPECT_EQ(p.options().algorithm, "RRTConnect");
   EXPECT_DOUBLE_EQ(p.options().time_limit, 0.5);
-  EXPECT_DOUBLE_EQ(p.options().clearance, 0.15);
+  EXPECT_DOUBLE_EQ(p.options().clearance, 0.3);
   EXPECT_DOUBLE_EQ(p.options().goal_spacing, 2.0);
   const OmplPlanner q = OmplPlanner::fromYaml(YAML::Load("{goal_spacing: 1.25, seed: 3}"), m.map, m.spacing, m.radius);
   EXPECT_DOUBLE_EQ(q.options().goal_spacing, 1.25);

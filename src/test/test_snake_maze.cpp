@@ -67,12 +67,21 @@ TEST(SnakeMaze, FullThrustReachesTheSpeedLimitAndStaysThere) {
   EXPECT_GE(steps_to_limit, 9);
   EXPECT_LE(steps_to_limit, 12);
   EXPECT_LE(max_v, 10.0 + 100.0 / m.env.sim().model()->body_mass[1] * 0.01 + 1e-9);
-  // the ball stops at the east wall (x = 6 minus its radius), never inside it
+  // the ball stops at the east wall (x = 6 minus its radius), never far inside it
   StepResult r;
   for (int t = 0; t < 200; ++t) r = m.env.step(v2(1.f, 0.f));
-  EXPECT_LT(r.obs[0], 6.0f - 0.09f);
-  EXPECT_GT(r.obs[0], 6.0f - 0.2f);
+  const float rad = static_cast<float>(m.env.ballRadius());
+  EXPECT_LT(r.obs[0], 6.0f - rad + 0.06f);
+  EXPECT_GT(r.obs[0], 6.0f - rad - 0.05f);
   EXPECT_LT(std::abs(r.obs[2]), 0.5f);
+  // hitting a wall at the speed limit from any phase of a step: the centre stays out of the wall cell
+  double deepest = 0;
+  for (int k = 0; k < 40; ++k) {
+    m.env.resetTo(v2(1.3f + 0.01f * k, 1.5f), v2(5.5f, 9.5f));
+    for (int t = 0; t < 80; ++t) deepest = std::max(deepest, m.env.step(v2(1.f, 0.f)).obs[0] + m.env.ballRadius() - 6.0);
+  }
+  EXPECT_GT(deepest, 0.0);  // MuJoCo's contacts are soft
+  EXPECT_LT(deepest, 0.8 * m.env.ballRadius());
 }
 
 TEST(SnakeMaze, RandomActionsNeverEnterAWall) {
@@ -82,10 +91,10 @@ TEST(SnakeMaze, RandomActionsNeverEnterAWall) {
     m.env.reset(rng);
     for (int t = 0; t < 1000; ++t) {
       const StepResult r = m.env.step(v2(static_cast<float>(rng.uniform(-1, 1)), static_cast<float>(rng.uniform(-1, 1))));
-      // MuJoCo's soft contacts let the ball sink into a wall by part of its radius (0.1) at 10 m/s, never so far
-      // that its centre, the achieved goal the planners are asked about, leaves free space
-      ASSERT_TRUE(m.env.map().freeWithMargin(r.obs[0], r.obs[1], 0.01)) << "ball at (" << r.obs[0] << ", " << r.obs[1] << ")";
-      ASSERT_LE(std::abs(r.obs[2]), 10.3f);
+      // MuJoCo's soft contacts let the ball sink into a wall by part of its radius at 10 m/s, never so far that
+      // its centre, the achieved goal the planners are asked about, leaves free space
+      ASSERT_TRUE(m.env.map().freeWithMargin(r.obs[0], r.obs[1], 0.05)) << "ball at (" << r.obs[0] << ", " << r.obs[1] << ")";
+      ASSERT_LE(std::abs(r.obs[2]), 10.f + 100.f * 0.01f + 0.05f);  // clipped to 10, then one step of full thrust
       if (r.terminal) break;
     }
   }
@@ -159,7 +168,7 @@ TEST(SnakeMaze, RefusesStartsAndGoalsInWalls) {
   }
   EXPECT_THROW(m.env.resetTo(v2(1.5f, 1.5f), v2(3.5f, 4.5f)), UsageError);
   EXPECT_THROW(m.env.resetTo(v2(1.5f, 1.5f), v2(-1.f, 1.5f)), UsageError);
-  EXPECT_THROW(m.env.resetTo(v2(1.05f, 1.5f), v2(5.5f, 9.5f)), UsageError);  // closer to the wall than the ball's radius
+  EXPECT_THROW(m.env.resetTo(v2(1.2f, 1.5f), v2(5.5f, 9.5f)), UsageError);  // closer to the wall than the ball's radius
   auto planner = makePlanner(m.cfg, m.env);
   const PlanResult p = planner->plan(v2(1.5f, 1.5f), v2(3.5f, 4.5f));
   EXPECT_FALSE(p.ok);

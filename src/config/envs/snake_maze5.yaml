@@ -22,7 +22,9 @@ map:
     #.....#
     #######
 ball:
-  radius: 0.1
+  radius: 0.25            # more than a step's travel at the speed limit (0.1) plus the contact's give: MuJoCo
+                          # finds a contact at the start of a step, so at 0.1 a ball at full speed could end a step
+                          # with its centre inside a wall, where no planner can answer for it
   mass: 1.0               # kg: 100 m/s^2 at full thrust
 dynamics:
   timestep: 0.01          # MuJoCo step (s)
@@ -33,7 +35,7 @@ dynamics:
 goal_radius: 0.45
 max_episode_steps: 1000    # evaluation episodes (the route takes 280 steps at full speed)
 train_episode_steps: 300   # training episodes (random start and goal): more, shorter episodes
-start_margin: 0.15        # training starts and goals keep this distance from walls
+start_margin: 0.3         # training starts and goals keep this distance from walls
 planner:
   type: graph
   goal_spacing: 2.0       # a goal at least every 2 along the route
@@ -52,7 +54,7 @@ planner:
 ompl:                     # used with --planner ompl (gcp_train, gcp_eval) or planner_type:=ompl (launch files)
   algorithm: RRTConnect   # or PRMstar, RRTstar, LazyPRMstar, BITstar, PRM, RRT
   time_limit: 0.5         # s per query; no exact path by then: the query fails with a message
-  clearance: 0.15         # planned states keep this from walls
+  clearance: 0.3          # planned states keep this from walls
 eval:
   start: [1.5, 1.5]       # x y, at rest: the start of the first corridor
   start_noise: 0.1        # each evaluation episode starts up to 0.1 away in x and y
