@@ -1,5 +1,6 @@
 #include "gcp_core/planner/line_planner.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -16,6 +17,10 @@ LinePlanner LinePlanner::fromYaml(const YAML::Node& node, int goal_dim, double g
   return LinePlanner(goal_dim, as<double>(need(node, "goal_spacing", "planner"), "planner.goal_spacing"), goal_radius);
 }
 
+int LinePlanner::partsFor(double distance) const {
+  return distance < radius_ ? 1 : std::max(1, static_cast<int>(std::ceil(distance / spacing_ - 1e-9)));
+}
+
 PlanResult LinePlanner::plan(const Eigen::Ref<const Vector>& from, const Eigen::Ref<const Vector>& goal) const {
   PlanResult r;
   if (from.size() != dim_ || goal.size() != dim_) {
@@ -27,8 +32,7 @@ PlanResult LinePlanner::plan(const Eigen::Ref<const Vector>& from, const Eigen::
     r.message = "start or goal is not finite";
     return r;
   }
-  const double d = (goal - from).norm();
-  const int parts = d < radius_ ? 1 : std::max(1, static_cast<int>(std::ceil(d / spacing_ - 1e-9)));
+  const int parts = partsFor((goal - from).norm());
   r.goals.resize(dim_, parts);
   for (int k = 1; k <= parts; ++k) r.goals.col(k - 1) = from + (goal - from) * (static_cast<float>(k) / parts);
   r.goals.col(parts - 1) = goal;
@@ -42,7 +46,7 @@ Matrix LinePlanner::firstGoals(const Matrix& from, const Matrix& final_goals) co
     const Vector f = from.col(i), g = final_goals.col(i);
     const double d = (g - f).norm();
     if (!std::isfinite(d)) throw std::runtime_error("planner failed on a batched query: start or goal is not finite");
-    const int parts = d < radius_ ? 1 : std::max(1, static_cast<int>(std::ceil(d / spacing_ - 1e-9)));
+    const int parts = partsFor(d);
     out.col(i) = parts == 1 ? g : Vector(f + (g - f) / static_cast<float>(parts));
   }
   return out;

@@ -21,6 +21,8 @@ class LinePlanner : public Planner {
   double spacing() const { return spacing_; }
 
  private:
+  /// Goals on a segment of this length: one within the goal radius, else one per goal_spacing (rounded up).
+  int partsFor(double distance) const;
   int dim_;
   double spacing_, radius_;
 };
