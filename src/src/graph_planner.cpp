@@ -20,6 +20,17 @@ std::string formatPoint(const Eigen::Ref<const Vector>& p) {
   return s.str();
 }
 
+std::string refuseMapQuery(const Eigen::Ref<const Vector>& from, const Eigen::Ref<const Vector>& goal, const GridMap& map) {
+  if (from.size() != 2 || goal.size() != 2)
+    return "planner expects 2-D start and goal, got " + std::to_string(from.size()) + " and " + std::to_string(goal.size());
+  if (!from.allFinite() || !goal.allFinite()) return "start or goal is not finite";
+  if (!map.free(from[0], from[1]))
+    return "start " + formatPoint(from) + (map.inside(from[0], from[1]) ? " is inside a wall" : " is outside the map");
+  if (!map.free(goal[0], goal[1]))
+    return "goal " + formatPoint(goal) + (map.inside(goal[0], goal[1]) ? " is inside a wall" : " is outside the map");
+  return "";
+}
+
 Matrix dropReachedGoals(const Matrix& goals, const Eigen::Ref<const Vector>& from, double radius, const GridMap& map) {
   Eigen::Index first = 0;
   while (first + 1 < goals.cols() && (goals.col(first) - from).norm() < radius &&
@@ -101,22 +112,8 @@ GraphPlanner GraphPlanner::fromYaml(const YAML::Node& node, const GridMap& map, 
 
 PlanResult GraphPlanner::plan(const Eigen::Ref<const Vector>& from, const Eigen::Ref<const Vector>& goal) const {
   PlanResult r;
-  if (from.size() != 2 || goal.size() != 2) {
-    r.message = "planner expects 2-D start and goal, got " + std::to_string(from.size()) + " and " + std::to_string(goal.size());
-    return r;
-  }
-  if (!from.allFinite() || !goal.allFinite()) {
-    r.message = "start or goal is not finite";
-    return r;
-  }
-  if (!map_.free(from[0], from[1])) {
-    r.message = "start " + point(from) + (map_.inside(from[0], from[1]) ? " is inside a wall" : " is outside the map");
-    return r;
-  }
-  if (!map_.free(goal[0], goal[1])) {
-    r.message = "goal " + point(goal) + (map_.inside(goal[0], goal[1]) ? " is inside a wall" : " is outside the map");
-    return r;
-  }
+  r.message = refuseMapQuery(from, goal, map_);
+  if (!r.message.empty()) return r;
   const int n = static_cast<int>(nodes_.cols());
   std::vector<double> ds(n, kInf), dg(n, kInf);
   for (int i = 0; i < n; ++i) {

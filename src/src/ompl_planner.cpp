@@ -322,26 +322,11 @@ OmplPlanner OmplPlanner::fromYaml(const YAML::Node& node, const GridMap& map, do
 
 PlanResult OmplPlanner::plan(const Eigen::Ref<const Vector>& from_ref, const Eigen::Ref<const Vector>& goal_ref) const {
   PlanResult r;
-  if (from_ref.size() != 2 || goal_ref.size() != 2) {
-    r.message =
-        "planner expects 2-D start and goal, got " + std::to_string(from_ref.size()) + " and " + std::to_string(goal_ref.size());
-    return r;
-  }
-  if (!from_ref.allFinite() || !goal_ref.allFinite()) {
-    r.message = "start or goal is not finite";
-    return r;
-  }
   Ompl& o = *ompl_;
   const GridMap& map = o.map;
+  r.message = refuseMapQuery(from_ref, goal_ref, map);
+  if (!r.message.empty()) return r;
   const Vector from = from_ref, goal = goal_ref;
-  if (!map.free(from[0], from[1])) {
-    r.message = "start " + point(from) + (map.inside(from[0], from[1]) ? " is inside a wall" : " is outside the map");
-    return r;
-  }
-  if (!map.free(goal[0], goal[1])) {
-    r.message = "goal " + point(goal) + (map.inside(goal[0], goal[1]) ? " is inside a wall" : " is outside the map");
-    return r;
-  }
 
   // Candidate polylines from start to goal, best first: the straight segment where the start sees the goal;
   // otherwise the simplified OMPL path, then the unsimplified one. Every segment OMPL accepted is wall-free, but

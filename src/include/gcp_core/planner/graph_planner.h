@@ -43,5 +43,8 @@ Matrix resamplePath(const Matrix& polyline, double spacing);
 Matrix dropReachedGoals(const Matrix& goals, const Eigen::Ref<const Vector>& from, double radius, const GridMap& map);
 /// "(x, y)", for planner messages.
 std::string formatPoint(const Eigen::Ref<const Vector>& p);
+/// Why a map planner refuses a query (not 2-D, not finite, a start or goal outside the map or inside a wall),
+/// or "" when it can take it.
+std::string refuseMapQuery(const Eigen::Ref<const Vector>& from, const Eigen::Ref<const Vector>& goal, const GridMap& map);
 
 }  // namespace gcp::core
