@@ -51,14 +51,6 @@ DubinsHallway::DubinsHallway(const YAML::Node& c) {
   goal_ = Vector::Zero(2);
 }
 
-Vector DubinsHallway::sampleFree(Rng& rng) const {
-  for (int tries = 0; tries < 100000; ++tries) {
-    const double x = rng.uniform(0, map_.width()), y = rng.uniform(0, map_.height());
-    if (map_.freeWithMargin(x, y, margin_)) return (Vector(2) << static_cast<float>(x), static_cast<float>(y)).finished();
-  }
-  throw UsageError("map has no free cell for training starts (start_margin too large?)");
-}
-
 double DubinsHallway::sampleHeading(Rng& rng) const {
   if (!align_starts_) return rng.uniform(-M_PI, M_PI);
   // along a corridor axis with free space ahead: a car started across a corridor narrower than its
@@ -77,11 +69,11 @@ double DubinsHallway::sampleHeading(Rng& rng) const {
 }
 
 void DubinsHallway::reset(Rng& rng) {
-  const Vector p = sampleFree(rng);
+  const Vector p = map_.sampleFree(rng, margin_);
   x_ = p[0];
   y_ = p[1];
   th_ = sampleHeading(rng);
-  goal_ = sampleFree(rng);
+  goal_ = map_.sampleFree(rng, margin_);
   stuck_ = false;
   t_ = 0;
 }

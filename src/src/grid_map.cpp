@@ -44,6 +44,14 @@ bool GridMap::freeWithMargin(double x, double y, double margin) const {
   return true;
 }
 
+Vector GridMap::sampleFree(Rng& rng, double margin) const {
+  for (int tries = 0; tries < 100000; ++tries) {
+    const double x = rng.uniform(0, width()), y = rng.uniform(0, height());
+    if (freeWithMargin(x, y, margin)) return (Vector(2) << static_cast<float>(x), static_cast<float>(y)).finished();
+  }
+  throw UsageError("map has no free space " + std::to_string(margin) + " from its walls for training starts (start_margin too large?)");
+}
+
 bool GridMap::segmentFree(double ax, double ay, double bx, double by) const {
   if (!free(ax, ay) || !free(bx, by)) return false;
   int cx = static_cast<int>(std::floor(ax / cell_)), cy = static_cast<int>(std::floor(ay / cell_));

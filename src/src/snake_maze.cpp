@@ -107,17 +107,9 @@ void SnakeMaze::place(double x, double y) {
   limit_ = max_steps_;
 }
 
-Vector SnakeMaze::sampleFree(Rng& rng, double margin) const {
-  for (int tries = 0; tries < 100000; ++tries) {
-    const double x = rng.uniform(0, map_.width()), y = rng.uniform(0, map_.height());
-    if (map_.freeWithMargin(x, y, margin)) return (Vector(2) << static_cast<float>(x), static_cast<float>(y)).finished();
-  }
-  throw UsageError("map has no free space for training starts (start_margin too large?)");
-}
-
 void SnakeMaze::reset(Rng& rng) {
-  const Vector s = sampleFree(rng, margin_);
-  goal_ = sampleFree(rng, margin_);
+  const Vector s = map_.sampleFree(rng, margin_);
+  goal_ = map_.sampleFree(rng, margin_);
   place(s[0], s[1]);
   limit_ = train_steps_;
 }

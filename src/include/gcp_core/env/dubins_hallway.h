@@ -47,7 +47,6 @@ class DubinsHallway : public Env {
   double maxTurnRate() const { return turn_; }
 
  private:
-  Vector sampleFree(Rng& rng) const;
   double sampleHeading(Rng& rng) const;
 
   GridMap map_;

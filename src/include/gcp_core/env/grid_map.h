@@ -1,6 +1,7 @@
 #pragma once
 #include <string>
 
+#include "gcp_core/util/rng.h"
 #include "gcp_core/util/types.h"
 
 namespace gcp::core {
@@ -17,6 +18,9 @@ class GridMap {
   bool free(double x, double y) const;
   /// True where (x, y) is free and every point within `margin` (checked on 8 directions) is free too.
   bool freeWithMargin(double x, double y, double margin) const;
+  /// A point drawn uniformly over the map until one keeps `margin` from walls (freeWithMargin); throws
+  /// UsageError when 100000 draws find none.
+  Vector sampleFree(Rng& rng, double margin) const;
   /// True where the straight segment a-b crosses no wall cell (exact grid traversal).
   bool segmentFree(double ax, double ay, double bx, double by) const;
 

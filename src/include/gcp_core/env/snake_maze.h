@@ -60,7 +60,6 @@ class SnakeMaze : public Env {
   double ballRadius() const { return ball_radius_; }
 
  private:
-  Vector sampleFree(Rng& rng, double margin) const;
   void place(double x, double y);
 
   std::string name_;
