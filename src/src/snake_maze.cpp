@@ -63,7 +63,7 @@ SnakeMaze::SnakeMaze(const YAML::Node& c) {
   const auto b = need(c, "ball", "env");
   ball_radius_ = as<double>(need(b, "radius", "env.ball"), "env.ball.radius");
   const double mass = as<double>(need(b, "mass", "env.ball"), "env.ball.mass");
-  const double friction = b["friction"] ? as<double>(b["friction"], "env.ball.friction") : 1.0;
+  const double friction = b["friction"] ? as<double>(b["friction"], "env.ball.friction") : 0.0;
   if (friction < 0) throw UsageError("env.ball.friction must be >= 0 (0: frictionless walls)");
   const auto d = need(c, "dynamics", "env");
   const double timestep = as<double>(need(d, "timestep", "env.dynamics"), "env.dynamics.timestep");

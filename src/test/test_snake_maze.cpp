@@ -84,6 +84,32 @@ TEST(SnakeMaze, FullThrustReachesTheSpeedLimitAndStaysThere) {
   EXPECT_LT(deepest, 0.8 * m.env.ballRadius());
 }
 
+TEST(SnakeMaze, FrictionlessWallsLetABallPressedIntoOneSlideAlongIt) {
+  // Thrust mostly into the corridor's north wall (y = 2) and a little east: without friction the ball slides east
+  // along the wall; with friction 1 the 100 N into the wall holds it against the 30 N along it.
+  auto slide = [](double friction) {
+    YAML::Node cfg = loadEnvConfig("snake_maze5");
+    if (friction >= 0) cfg["ball"]["friction"] = friction;
+    else cfg["ball"].remove("friction");
+    SnakeMaze env(cfg);
+    for (int g = 0; g < env.sim().model()->ngeom; ++g)
+      EXPECT_EQ(env.sim().model()->geom_condim[g], friction > 0 ? 3 : 1);
+    env.resetTo(v2(2.0f, 1.5f), v2(5.5f, 9.5f));
+    StepResult r;
+    for (int t = 0; t < 10; ++t) r = env.step(v2(0.3f, 1.f));  // 0.25 up to the wall: about 7 steps
+    const float x_at_wall = r.obs[0];
+    for (int t = 0; t < 30; ++t) {
+      r = env.step(v2(0.3f, 1.f));
+      EXPECT_NEAR(r.obs[1], 2.0f - env.ballRadius(), 0.05);  // against the wall
+    }
+    return r.obs[0] - x_at_wall;
+  };
+  const float by_default = slide(-1), frictionless = slide(0), with_friction = slide(1);
+  EXPECT_FLOAT_EQ(by_default, frictionless);  // without the key: frictionless
+  EXPECT_GT(frictionless, 1.0f);               // 30 N on 1 kg, already moving east at the wall: about 2
+  EXPECT_LT(with_friction, 0.02f);
+}
+
 TEST(SnakeMaze, RandomActionsNeverEnterAWall) {
   Maze m;
   Rng rng(5);

@@ -4,6 +4,9 @@
 # needs 0.5 to stop under the full 100 N (at 5: 0.125), so turns in the 1-wide corridors have to be anticipated.
 # At full speed the route takes 280 steps; the paper reports 335 for GCP-2 in its maze. (A 4.19 kg ball, density
 # 1000 at radius 0.1, needed 2 to stop and did not learn within 60k steps: runs/snake_maze5_heavy_ball.)
+# Contacts are frictionless, as in the D4RL / Gymnasium-Robotics point-maze model the paper's maze comes from
+# (condim 1). With friction 1 a ball pressed against a corridor wall stays there unless the force along the wall
+# beats the force into it, and GCP-2 got stuck that way: seeds 0 and 2 never left success 0 within 60k steps.
 name: snake_maze5
 type: point_maze          # the environment class; a new maze only needs a new map and graph
 map:
@@ -26,6 +29,7 @@ ball:
                           # finds a contact at the start of a step, so at 0.1 a ball at full speed could end a step
                           # with its centre inside a wall, where no planner can answer for it
   mass: 1.0               # kg: 100 m/s^2 at full thrust
+  friction: 0             # frictionless contacts (MuJoCo condim 1); > 0: sliding friction of ball and walls
 dynamics:
   timestep: 0.01          # MuJoCo step (s)
   substeps: 1             # MuJoCo steps per environment step; goals are checked after each

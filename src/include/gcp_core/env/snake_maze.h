@@ -14,7 +14,8 @@ namespace gcp::core {
 /// bottom-left corner.
 class SnakeMaze : public Env {
  public:
-  /// Keys: map, ball (radius, mass, friction: sliding friction on walls, 0 for none; default 1, MuJoCo's), dynamics (timestep, substeps, gear, damping, max_speed), goal_radius,
+  /// Keys: map, ball (radius, mass, friction: sliding friction on walls; default 0, frictionless as in the D4RL
+  /// point maze), dynamics (timestep, substeps, gear, damping, max_speed), goal_radius,
   /// max_episode_steps (evaluation and given starts), train_episode_steps (training draws; default the same),
   /// start_margin, eval (start, goals, start_noise).
   explicit SnakeMaze(const YAML::Node& config);
