@@ -3,7 +3,7 @@
 # 28 along the corridors. The velocity limit is 10 instead of the usual 5 (paper footnote): at 10 the 1 kg ball
 # needs 0.5 to stop under the full 100 N (at 5: 0.125), so turns in the 1-wide corridors have to be anticipated.
 # At full speed the route takes 280 steps; the paper reports 335 for GCP-2 in its maze. (A 4.19 kg ball, density
-# 1000 at radius 0.1, needed 2 to stop and did not learn within 60k steps: runs/snake_maze5_heavy_ball.)
+# 1000 at radius 0.1, needed 2 to stop and, with friction 1, did not learn within 60k steps.)
 # Contacts are frictionless, as in the D4RL / Gymnasium-Robotics point-maze model the paper's maze comes from
 # (condim 1). With friction 1 a ball pressed against a corridor wall stays there unless the force along the wall
 # beats the force into it, and GCP-2 got stuck that way: seeds 0 and 2 never left success 0 within 60k steps.
