@@ -1,5 +1,6 @@
 #include "gcp_core/env/grid_map.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -50,6 +51,28 @@ Vector GridMap::sampleFree(Rng& rng, double margin) const {
     if (freeWithMargin(x, y, margin)) return (Vector(2) << static_cast<float>(x), static_cast<float>(y)).finished();
   }
   throw UsageError("map has no free space " + std::to_string(margin) + " from its walls for training starts (start_margin too large?)");
+}
+
+Vector GridMap::nearestFree(double x, double y, double max_distance) const {
+  Vector best = (Vector(2) << static_cast<float>(x), static_cast<float>(y)).finished();
+  if (free(x, y)) return best;
+  // a little inside the free cell, so that the float result passes free() for certain
+  const double inset = 1e-4 * cell_;
+  const int reach = static_cast<int>(std::ceil(max_distance / cell_));
+  const int cx0 = static_cast<int>(std::floor(x / cell_)), cy0 = static_cast<int>(std::floor(y / cell_));
+  double best_d = max_distance;
+  for (int cy = cy0 - reach; cy <= cy0 + reach; ++cy)
+    for (int cx = cx0 - reach; cx <= cx0 + reach; ++cx) {
+      if (cx < 0 || cy < 0 || cx >= cols_ || cy >= rows_ || wallCell(cx, cy)) continue;
+      const double px = std::clamp(x, cx * cell_ + inset, (cx + 1) * cell_ - inset);
+      const double py = std::clamp(y, cy * cell_ + inset, (cy + 1) * cell_ - inset);
+      const double d = std::hypot(px - x, py - y);
+      if (d <= best_d) {
+        best_d = d;
+        best << static_cast<float>(px), static_cast<float>(py);
+      }
+    }
+  return best;
 }
 
 bool GridMap::segmentFree(double ax, double ay, double bx, double by) const {

@@ -143,8 +143,7 @@ StepResult SnakeMaze::step(const Vector& action) {
     d->qvel[0] = std::clamp(d->qvel[0], -max_speed_, max_speed_);
     d->qvel[1] = std::clamp(d->qvel[1], -max_speed_, max_speed_);
     mj_step(sim_.model(), d);
-    r.achieved_path(0, k) = static_cast<float>(d->qpos[0]);
-    r.achieved_path(1, k) = static_cast<float>(d->qpos[1]);
+    r.achieved_path.col(k) = achievedGoal();
   }
   r.obs = observation();
   endGoalTerminalStep(r, ++t_, limit_);
@@ -159,7 +158,9 @@ Vector SnakeMaze::observation() const {
 }
 
 Vector SnakeMaze::achievedGoal() const {
-  return (Vector(2) << static_cast<float>(sim_.data()->qpos[0]), static_cast<float>(sim_.data()->qpos[1])).finished();
+  // phi(s) is the ball's centre in free space: a soft contact can push the centre a little into a wall, where
+  // no planner answers; such a centre counts as the nearest free point (within a radius; never further)
+  return map_.nearestFree(sim_.data()->qpos[0], sim_.data()->qpos[1], ball_radius_);
 }
 
 Vector SnakeMaze::obsOffset() const { return (Vector(4) << map_.width() / 2, map_.height() / 2, 0, 0).finished(); }

@@ -121,3 +121,25 @@ TEST(GridMap, SegmentTraversalIsExact) {
   EXPECT_FALSE(map.segmentFree(1.99, 1.5, 2.01, 3.5)); // clips the wall cell (2, 2)
   EXPECT_FALSE(map.segmentFree(1.5, 1.5, 1.5, 4.5));   // ends in the border
 }
+
+TEST(GridMap, NearestFreePullsAPointJustInsideAWallOutAndLeavesTheRestAlone) {
+  const GridMap map("#####\n#...#\n#.#.#\n#...#\n#####\n", 1.0);
+  auto at = [&](double x, double y, double max_d) { return map.nearestFree(x, y, max_d); };
+  EXPECT_FLOAT_EQ(at(1.5, 1.5, 0.25)[0], 1.5f);  // free: unchanged
+  EXPECT_FLOAT_EQ(at(1.5, 1.5, 0.25)[1], 1.5f);
+  Vector p = at(2.007, 2.5, 0.25);  // 0.007 into the centre block from the west
+  EXPECT_TRUE(map.free(p[0], p[1]));
+  EXPECT_NEAR(p[0], 2.0f, 1e-3);
+  EXPECT_FLOAT_EQ(p[1], 2.5f);
+  p = at(1.5, 0.9, 0.25);  // 0.1 into the bottom border
+  EXPECT_TRUE(map.free(p[0], p[1]));
+  EXPECT_NEAR(p[1], 1.0f, 1e-3);
+  p = at(2.1, 2.05, 0.25);  // in the centre block, nearest to the cell below it
+  EXPECT_TRUE(map.free(p[0], p[1]));
+  EXPECT_FLOAT_EQ(p[0], 2.1f);
+  EXPECT_NEAR(p[1], 2.0f, 1e-3);
+  p = at(2.5, 2.5, 0.25);  // the block's centre is 0.5 from free space: beyond reach, unchanged
+  EXPECT_FLOAT_EQ(p[0], 2.5f);
+  EXPECT_FLOAT_EQ(p[1], 2.5f);
+  EXPECT_FALSE(map.free(p[0], p[1]));
+}

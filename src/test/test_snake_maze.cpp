@@ -110,6 +110,33 @@ TEST(SnakeMaze, FrictionlessWallsLetABallPressedIntoOneSlideAlongIt) {
   EXPECT_LT(with_friction, 0.02f);
 }
 
+TEST(SnakeMaze, AchievedGoalStaysInFreeSpaceWhenAContactPushesTheCentreIntoAWall) {
+  // A ball of radius 0.1 moves its radius in one step at the speed limit; MuJoCo finds the contact at the start
+  // of a step, so the centre can end a step inside the wall. The achieved goal, what planners are asked about,
+  // is then the nearest free point.
+  YAML::Node cfg = loadEnvConfig("snake_maze5");
+  cfg["ball"]["radius"] = 0.1;
+  SnakeMaze env(cfg);
+  int centre_in_wall = 0;
+  for (int k = 0; k < 40; ++k) {
+    env.resetTo(v2(1.5f, 1.2f + 0.01f * k), v2(5.5f, 9.5f));
+    for (int t = 0; t < 40; ++t) {
+      const StepResult r = env.step(v2(0.f, 1.f));  // north into the wall at y = 2
+      const double y = env.sim().data()->qpos[1];
+      const Vector ag = env.achievedGoal();
+      ASSERT_TRUE(env.map().free(ag[0], ag[1])) << "achieved goal (" << ag[0] << ", " << ag[1] << ")";
+      EXPECT_FLOAT_EQ(r.achieved_path(1, 0), ag[1]);
+      if (y > 2.0) {
+        ++centre_in_wall;
+        EXPECT_LT(2.0f - ag[1], 1e-3);  // pulled out to the wall's face, not further
+      } else {
+        EXPECT_FLOAT_EQ(ag[1], static_cast<float>(y));  // a free centre is the achieved goal itself
+      }
+    }
+  }
+  EXPECT_GT(centre_in_wall, 0);  // the case this guards against does occur
+}
+
 TEST(SnakeMaze, RandomActionsNeverEnterAWall) {
   Maze m;
   Rng rng(5);

@@ -21,6 +21,9 @@ class GridMap {
   /// A point drawn uniformly over the map until one keeps `margin` from walls (freeWithMargin); throws
   /// UsageError when 100000 draws find none.
   Vector sampleFree(Rng& rng, double margin) const;
+  /// (x, y) itself where it is free; otherwise the nearest point of a free cell, if one lies within
+  /// `max_distance` (a ball centre pushed into a wall by a soft contact); otherwise (x, y) unchanged.
+  Vector nearestFree(double x, double y, double max_distance) const;
   /// True where the straight segment a-b crosses no wall cell (exact grid traversal).
   bool segmentFree(double ax, double ay, double bx, double by) const;
 
