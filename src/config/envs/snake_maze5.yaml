@@ -26,8 +26,8 @@ map:
     #######
 ball:
   radius: 0.25            # more than a step's travel at the speed limit (0.1) plus the contact's give: MuJoCo
-                          # finds a contact at the start of a step, so at 0.1 a ball at full speed could end a step
-                          # with its centre inside a wall, where no planner can answer for it
+                          # finds a contact at the start of a step, so at 0.1 a ball at full speed can end a step
+                          # with its centre inside a wall (the achieved goal is then the nearest free point)
   mass: 1.0               # kg: 100 m/s^2 at full thrust
   friction: 0             # frictionless contacts (MuJoCo condim 1); > 0: sliding friction of ball and walls
 dynamics:
