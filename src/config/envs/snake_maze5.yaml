@@ -2,8 +2,9 @@
 # wide, walls one cell thick). The route from the start area (bottom-left) to the hardest goal (top-right) runs
 # 28 along the corridors. The velocity limit is 10 instead of the usual 5 (paper footnote): at 10 the 1 kg ball
 # needs 0.5 to stop under the full 100 N (at 5: 0.125), so turns in the 1-wide corridors have to be anticipated.
-# At full speed the route takes 280 steps; the paper reports 335 for GCP-2 in its maze. (A 4.19 kg ball, density
-# 1000 at radius 0.1, needed 2 to stop and, with friction 1, did not learn within 60k steps.)
+# At full speed the route takes 280 steps; the paper reports 335 for GCP-2 in its maze. (D4RL's 4.19 kg ball,
+# density 1000 at radius 0.1, needs 2 to stop; with friction 1 and 1000-step training episodes two seeds stayed
+# at success 0 up to 52.5k steps; frictionless, seed 0 reached 1.0 at 52.5k and seed 3 peaked at 0.6.)
 # Contacts are frictionless, as in the D4RL / Gymnasium-Robotics point-maze model the paper's maze comes from
 # (condim 1). With friction 1 a ball pressed against a corridor wall stays there unless the force along the wall
 # beats the force into it, and GCP-2 got stuck that way: seeds 0 and 2 never left success 0 within 60k steps.
