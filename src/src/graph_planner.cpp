@@ -10,8 +10,6 @@
 namespace gcp::core {
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
-
-std::string point(const Eigen::Ref<const Vector>& p) { return formatPoint(p); }
 }  // namespace
 
 std::string formatPoint(const Eigen::Ref<const Vector>& p) {
@@ -72,7 +70,7 @@ GraphPlanner::GraphPlanner(const GridMap& map, Matrix nodes, const std::vector<s
   if (!(spacing_ > 0)) throw UsageError("planner goal_spacing must be positive");
   for (int i = 0; i < n; ++i)
     if (!map_.free(nodes_(0, i), nodes_(1, i)))
-      throw UsageError("planner node " + std::to_string(i) + " " + point(nodes_.col(i)) + " is in a wall");
+      throw UsageError("planner node " + std::to_string(i) + " " + formatPoint(nodes_.col(i)) + " is in a wall");
   dist_.assign(static_cast<std::size_t>(n) * n, kInf);
   next_.assign(static_cast<std::size_t>(n) * n, -1);
   for (int i = 0; i < n; ++i) {
@@ -138,7 +136,7 @@ PlanResult GraphPlanner::plan(const Eigen::Ref<const Vector>& from, const Eigen:
   }
   if (bi < 0) {
     r.message = std::string("no graph node is reachable by a wall-free segment from the ") +
-                (std::all_of(ds.begin(), ds.end(), [](double d) { return d == kInf; }) ? "start " + point(from) : "goal " + point(goal));
+                (std::all_of(ds.begin(), ds.end(), [](double d) { return d == kInf; }) ? "start " + formatPoint(from) : "goal " + formatPoint(goal));
     return r;
   }
   std::vector<int> route{bi};

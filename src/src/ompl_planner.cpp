@@ -85,8 +85,6 @@ void initOmplOnce(std::uint64_t seed) {
   (void)done;
 }
 
-std::string point(const Eigen::Ref<const Vector>& p) { return formatPoint(p); }
-
 Vector p2(double x, double y) { return (Vector(2) << static_cast<float>(x), static_cast<float>(y)).finished(); }
 
 /// Index of the first goal whose segment from the previous point (the start for goal 0) crosses a wall, or -1.
@@ -340,7 +338,7 @@ PlanResult OmplPlanner::plan(const Eigen::Ref<const Vector>& from_ref, const Eig
     const std::optional<Vector> a = o.anchor(from), b = o.anchor(goal);
     if (!a || !b) {
       std::ostringstream s;
-      s << (a ? "goal " + point(goal) : "start " + point(from)) << " is within the clearance " << options_.clearance
+      s << (a ? "goal " + formatPoint(goal) : "start " + formatPoint(from)) << " is within the clearance " << options_.clearance
         << " of a wall and sees no nearby point that keeps it";
       r.message = s.str();
       return r;
@@ -368,8 +366,8 @@ PlanResult OmplPlanner::plan(const Eigen::Ref<const Vector>& from_ref, const Eig
     if (blocked < 0) break;
   }
   if (blocked >= 0) {
-    r.message = "the " + std::string(o.algorithm->name) + " path from " + point(from) + " to " + point(goal) +
-                " crosses a wall at goal " + point(goals.col(blocked)) + ", and no repair keeps it wall-free";
+    r.message = "the " + std::string(o.algorithm->name) + " path from " + formatPoint(from) + " to " + formatPoint(goal) +
+                " crosses a wall at goal " + formatPoint(goals.col(blocked)) + ", and no repair keeps it wall-free";
     return r;
   }
   r.goals = goals;
