@@ -46,23 +46,26 @@ void checkSim(const std::string& ns, int steps) {
     a.step = static_cast<std::uint32_t>(t);
     a.values.assign(env->actionDim(), 0.f);
     for (int k = 0; k < env->actionDim(); ++k) a.values[k] = (k % 2 ? -0.5f : 0.7f) * (t % 3 == 0 ? 1.f : -1.f);
-    const std::size_t before = [&] {
-      std::lock_guard<std::mutex> l(m);
-      return states.size();
-    }();
     pub.publish(a);
+    // the answer is the state of this episode with step t + 1; the state the reset published can still be on
+    // its way when the first action goes out, so "any new message" is not enough
+    auto answer = [&]() -> const gcp_msgs::State* {
+      for (auto it = states.rbegin(); it != states.rend(); ++it)
+        if (it->episode == a.episode && it->step == static_cast<std::uint32_t>(t + 1)) return &*it;
+      return nullptr;
+    };
     const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(5);
     for (;;) {
       {
         std::lock_guard<std::mutex> l(m);
-        if (states.size() > before) break;
+        if (answer() != nullptr) break;
       }
       ASSERT_LT(ros::WallTime::now(), end) << ns << ": no state for step " << t;
       ros::WallDuration(0.002).sleep();
     }
     const core::StepResult r = env->step(Eigen::Map<const core::Vector>(a.values.data(), env->actionDim()));
     std::lock_guard<std::mutex> l(m);
-    const gcp_msgs::State& s = states.back();
+    const gcp_msgs::State& s = *answer();
     ASSERT_EQ(s.step, static_cast<std::uint32_t>(t + 1));
     ASSERT_EQ(s.observation.size(), static_cast<std::size_t>(r.obs.size()));
     for (Eigen::Index i = 0; i < r.obs.size(); ++i) ASSERT_EQ(s.observation[i], r.obs[i]) << ns << " step " << t << " value " << i;
