@@ -1,6 +1,8 @@
 #include "gcp_core/planner/graph_planner.h"
 
+#include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
@@ -63,8 +65,8 @@ Matrix resamplePath(const Matrix& poly, double spacing) {
 }
 
 GraphPlanner::GraphPlanner(const GridMap& map, Matrix nodes, const std::vector<std::pair<int, int>>& edges,
-                           double goal_spacing, double goal_radius)
-    : map_(map), nodes_(std::move(nodes)), edges_(edges), spacing_(goal_spacing), radius_(goal_radius) {
+                           double goal_spacing, double goal_radius, Join join)
+    : map_(map), nodes_(std::move(nodes)), edges_(edges), spacing_(goal_spacing), radius_(goal_radius), join_(join) {
   const int n = static_cast<int>(nodes_.cols());
   if (n == 0) throw UsageError("planner graph has no nodes");
   if (!(spacing_ > 0)) throw UsageError("planner goal_spacing must be positive");
@@ -104,14 +106,41 @@ GraphPlanner GraphPlanner::fromYaml(const YAML::Node& node, const GridMap& map, 
     if (!e.IsSequence() || e.size() != 2) throw UsageError("planner.edges entries must be [i, j] pairs");
     edges.emplace_back(as<int>(e[0], "planner.edges[i]"), as<int>(e[1], "planner.edges[i]"));
   }
+  Join join = Join::Edges;
+  if (node["join"]) {
+    const auto j = as<std::string>(node["join"], "planner.join");
+    if (j == "nodes") join = Join::Nodes;
+    else if (j != "edges") throw UsageError("planner.join must be 'edges' (join the graph anywhere on an edge) or 'nodes' (only at nodes), got '" + j + "'");
+  }
   return GraphPlanner(map, std::move(nodes), edges, as<double>(need(node, "goal_spacing", "planner"), "planner.goal_spacing"),
-                      goal_radius);
+                      goal_radius, join);
+}
+
+double polylineLength(const Matrix& poly) {
+  double len = 0;
+  for (Eigen::Index i = 1; i < poly.cols(); ++i) len += (poly.col(i) - poly.col(i - 1)).norm();
+  return len;
 }
 
 PlanResult GraphPlanner::plan(const Eigen::Ref<const Vector>& from, const Eigen::Ref<const Vector>& goal) const {
   PlanResult r;
-  r.message = refuseMapQuery(from, goal, map_);
-  if (!r.message.empty()) return r;
+  const Matrix poly = route(from, goal, &r.message);
+  if (poly.cols() == 0) return r;
+  r.goals = dropReachedGoals(resamplePath(poly, spacing_), from, radius_, map_);
+  r.ok = true;
+  return r;
+}
+
+Matrix GraphPlanner::route(const Eigen::Ref<const Vector>& from, const Eigen::Ref<const Vector>& goal, std::string* why) const {
+  const std::string refused = refuseMapQuery(from, goal, map_);
+  if (!refused.empty()) {
+    if (why != nullptr) *why = refused;
+    return Matrix();
+  }
+  return join_ == Join::Nodes ? routeByNodes(from, goal, why) : routeByEdges(from, goal, why);
+}
+
+Matrix GraphPlanner::routeByNodes(const Eigen::Ref<const Vector>& from, const Eigen::Ref<const Vector>& goal, std::string* why) const {
   const int n = static_cast<int>(nodes_.cols());
   std::vector<double> ds(n, kInf), dg(n, kInf);
   for (int i = 0; i < n; ++i) {
@@ -135,19 +164,139 @@ PlanResult GraphPlanner::plan(const Eigen::Ref<const Vector>& from, const Eigen:
     }
   }
   if (bi < 0) {
-    r.message = std::string("no graph node is reachable by a wall-free segment from the ") +
-                (std::all_of(ds.begin(), ds.end(), [](double d) { return d == kInf; }) ? "start " + formatPoint(from) : "goal " + formatPoint(goal));
-    return r;
+    if (why != nullptr)
+      *why = std::string("no graph node is reachable by a wall-free segment from the ") +
+             (std::all_of(ds.begin(), ds.end(), [](double d) { return d == kInf; }) ? "start " + formatPoint(from) : "goal " + formatPoint(goal));
+    return Matrix();
   }
-  std::vector<int> route{bi};
-  while (route.back() != bj) route.push_back(next_[route.back() * n + bj]);
-  Matrix poly(2, static_cast<Eigen::Index>(route.size() + 2));
+  std::vector<int> hops{bi};
+  while (hops.back() != bj) hops.push_back(next_[hops.back() * n + bj]);
+  Matrix poly(2, static_cast<Eigen::Index>(hops.size() + 2));
   poly.col(0) = from;
-  for (std::size_t k = 0; k < route.size(); ++k) poly.col(static_cast<Eigen::Index>(k + 1)) = nodes_.col(route[k]);
+  for (std::size_t k = 0; k < hops.size(); ++k) poly.col(static_cast<Eigen::Index>(k + 1)) = nodes_.col(hops[k]);
   poly.col(poly.cols() - 1) = goal;
-  r.goals = dropReachedGoals(resamplePath(poly, spacing_), from, radius_, map_);
-  r.ok = true;
-  return r;
+  return poly;
+}
+
+namespace {
+/// Among routes of (nearly) equal length the one that leaves the expert's graph least wins: a straight
+/// hallway keeps its junction waypoints rather than one segment from start to goal.
+constexpr double kOffGraphCost = 1e-4;
+
+/// The nearest point of the segment a-b that `p` sees along a wall-free straight line: the foot of the
+/// perpendicular where it is visible, else the nearest visible of 33 evenly spaced points. False if none.
+bool nearestVisibleOnEdge(const GridMap& map, const Vector& p, const Vector& a, const Vector& b, Vector* out) {
+  const Vector ab = b - a;
+  const double len2 = ab.squaredNorm();
+  const double t = len2 > 0 ? std::clamp(static_cast<double>((p - a).dot(ab)) / len2, 0.0, 1.0) : 0.0;
+  Vector foot = a + ab * static_cast<float>(t);
+  if (map.segmentFree(p[0], p[1], foot[0], foot[1])) {
+    *out = foot;
+    return true;
+  }
+  constexpr int kSamples = 32;
+  double best = kInf;
+  for (int k = 0; k <= kSamples; ++k) {
+    const Vector q = a + ab * (static_cast<float>(k) / kSamples);
+    const double d = (q - p).norm();
+    if (d < best && map.segmentFree(p[0], p[1], q[0], q[1])) {
+      best = d;
+      *out = q;
+    }
+  }
+  return best < kInf;
+}
+
+/// The cheapest way between a query point and each node: its length, the part of it off the graph, and
+/// the point where it joins the graph (the node itself when it connects straight to the node).
+struct Access {
+  double len = kInf, off = 0;
+  Vector via;
+  double score() const { return len + kOffGraphCost * off; }
+};
+}  // namespace
+
+Matrix GraphPlanner::routeByEdges(const Eigen::Ref<const Vector>& from_ref, const Eigen::Ref<const Vector>& goal_ref,
+                                  std::string* why) const {
+  const Vector from = from_ref, goal = goal_ref;
+  const int n = static_cast<int>(nodes_.cols());
+  const std::size_t m = edges_.size();
+  // where the start and the goal see each edge (nearest visible point), if they do
+  std::vector<Vector> js(m), jg(m);
+  std::vector<bool> hs(m), hg(m);
+  std::vector<Access> as(n), ag(n);
+  auto offer = [](Access& acc, double len, double off, const Vector& via) {
+    if (len + kOffGraphCost * off < acc.score()) acc = Access{len, off, via};
+  };
+  for (int i = 0; i < n; ++i) {
+    const Vector node = nodes_.col(i);
+    if (map_.segmentFree(from[0], from[1], node[0], node[1])) offer(as[i], (node - from).norm(), (node - from).norm(), node);
+    if (map_.segmentFree(goal[0], goal[1], node[0], node[1])) offer(ag[i], (node - goal).norm(), (node - goal).norm(), node);
+  }
+  for (std::size_t e = 0; e < m; ++e) {
+    const auto [a, b] = edges_[e];
+    const Vector na = nodes_.col(a), nb = nodes_.col(b);
+    hs[e] = nearestVisibleOnEdge(map_, from, na, nb, &js[e]);
+    hg[e] = nearestVisibleOnEdge(map_, goal, na, nb, &jg[e]);
+    for (const int end : {a, b}) {
+      const Vector node = nodes_.col(end);
+      if (hs[e]) offer(as[end], (js[e] - from).norm() + (node - js[e]).norm(), (js[e] - from).norm(), js[e]);
+      if (hg[e]) offer(ag[end], (jg[e] - goal).norm() + (node - jg[e]).norm(), (jg[e] - goal).norm(), jg[e]);
+    }
+  }
+
+  // the best of: directly; along one edge (joining and leaving it); through the graph between two nodes
+  double best = kInf;
+  Matrix poly;
+  auto consider = [&](double len, double off, const std::function<Matrix()>& make) {
+    if (len + kOffGraphCost * off < best) {
+      best = len + kOffGraphCost * off;
+      poly = make();
+    }
+  };
+  if (map_.segmentFree(from[0], from[1], goal[0], goal[1])) {
+    const double d = (goal - from).norm();
+    consider(d, d, [&] { return (Matrix(2, 2) << from, goal).finished(); });
+  }
+  for (std::size_t e = 0; e < m; ++e) {
+    if (!hs[e] || !hg[e]) continue;
+    const double off = (js[e] - from).norm() + (goal - jg[e]).norm();
+    consider(off + (jg[e] - js[e]).norm(), off, [&] { return (Matrix(2, 4) << from, js[e], jg[e], goal).finished(); });
+  }
+  int bi = -1, bj = -1;
+  for (int i = 0; i < n; ++i) {
+    if (as[i].len == kInf) continue;
+    for (int j = 0; j < n; ++j) {
+      if (ag[j].len == kInf || dist_[i * n + j] == kInf) continue;
+      const double len = as[i].len + dist_[i * n + j] + ag[j].len, off = as[i].off + ag[j].off;
+      if (len + kOffGraphCost * off < best) {
+        best = len + kOffGraphCost * off;
+          bi = i;
+        bj = j;
+        poly = Matrix();
+      }
+    }
+  }
+  if (bi >= 0 && poly.cols() == 0) {
+    std::vector<int> hops{bi};
+    while (hops.back() != bj) hops.push_back(next_[hops.back() * n + bj]);
+    poly.resize(2, static_cast<Eigen::Index>(hops.size() + 4));
+    Eigen::Index c = 0;
+    poly.col(c++) = from;
+    poly.col(c++) = as[bi].via;
+    for (const int h : hops) poly.col(c++) = nodes_.col(h);
+    poly.col(c++) = ag[bj].via;
+    poly.col(c++) = goal;
+  }
+  if (poly.cols() == 0) {
+    if (why != nullptr) {
+      const bool start_sees = std::any_of(as.begin(), as.end(), [](const Access& a) { return a.len < kInf; });
+      *why = std::string("no route on the expert graph: no wall-free segment joins the ") +
+             (start_sees ? "goal " + formatPoint(goal) : "start " + formatPoint(from)) + " to a node or an edge";
+    }
+    return Matrix();
+  }
+  return poly;
 }
 
 }  // namespace gcp::core

@@ -2,9 +2,11 @@
 // free start and goal (HER asks about arbitrary achieved positions), and refuse bad requests with a reason.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <sstream>
 
 #include "dubins_fixture.h"
+#include "gcp_core/env/registry.h"
 #include "gcp_core/planner/graph_planner.h"
 
 using namespace gcp::core;
@@ -15,7 +17,8 @@ struct Fixture : test::DubinsFixture {
 };
 Vector p2(float x, float y) { return (Vector(2) << x, y).finished(); }
 
-void expectValid(const GridMap& map, const Vector& from, const Vector& goal, const PlanResult& p, double spacing) {
+void expectValid(const GridMap& map, const Vector& from, const Vector& goal, const PlanResult& p, double spacing,
+                 double radius = 0.1) {
   ASSERT_TRUE(p.ok) << p.message;
   ASSERT_GE(p.goals.cols(), 1);
   EXPECT_LT((p.goals.col(p.goals.cols() - 1) - goal).norm(), 1e-5);
@@ -24,8 +27,8 @@ void expectValid(const GridMap& map, const Vector& from, const Vector& goal, con
     EXPECT_TRUE(map.segmentFree(prev[0], prev[1], p.goals(0, k), p.goals(1, k)))
         << "segment " << k << " of the plan " << from.transpose() << " -> " << goal.transpose() << " crosses a wall: " << prev.transpose()
         << " -> " << p.goals.col(k).transpose();
-    // the first goal may sit one goal radius further: a resampled point already reached (< 0.1) is dropped
-    EXPECT_LE((p.goals.col(k) - prev).norm(), spacing + (k == 0 ? 0.1 : 0.0) + 1e-4);
+    // the first goal may sit one goal radius further: a resampled point already reached is dropped
+    EXPECT_LE((p.goals.col(k) - prev).norm(), spacing + (k == 0 ? radius : 0.0) + 1e-4);
     prev = p.goals.col(k);
   }
 }
@@ -142,4 +145,104 @@ TEST(GridMap, NearestFreePullsAPointJustInsideAWallOutAndLeavesTheRestAlone) {
   EXPECT_FLOAT_EQ(p[0], 2.5f);
   EXPECT_FLOAT_EQ(p[1], 2.5f);
   EXPECT_FALSE(map.free(p[0], p[1]));
+}
+
+namespace {
+/// A shipped map environment with its graph planner joined both ways: at edges (the default) and only at
+/// nodes (the planner before issue 10).
+struct MapPlanners {
+  explicit MapPlanners(const std::string& name) : cfg(loadEnvConfig(name)), env(makeEnv(cfg)), map(*env->gridMap()) {
+    edges = std::make_unique<GraphPlanner>(GraphPlanner::fromYaml(cfg["planner"], map, env->goalRadius()));
+    YAML::Node legacy = YAML::Clone(cfg["planner"]);
+    legacy["join"] = "nodes";
+    nodes = std::make_unique<GraphPlanner>(GraphPlanner::fromYaml(legacy, map, env->goalRadius()));
+  }
+  Vector freePoint(Rng& rng) const {
+    for (;;) {
+      const Vector p = p2(static_cast<float>(rng.uniform(0, map.width())), static_cast<float>(rng.uniform(0, map.height())));
+      if (map.free(p[0], p[1])) return p;
+    }
+  }
+  YAML::Node cfg;
+  std::unique_ptr<Env> env;
+  const GridMap& map;
+  std::unique_ptr<GraphPlanner> edges, nodes;
+};
+}  // namespace
+
+/// The plan from `from` to `goal` is that goal alone; the node-joined planner's first goal has x = `old_x`.
+void expectStraightToTheGoal(const MapPlanners& m, const Vector& from, const Vector& goal, float old_x) {
+  const PlanResult p = m.edges->plan(from, goal);
+  ASSERT_TRUE(p.ok) << p.message;
+  ASSERT_EQ(p.goals.cols(), 1) << p.goals;
+  EXPECT_LT((p.goals.col(0) - goal).norm(), 1e-5);
+  const PlanResult old = m.nodes->plan(from, goal);
+  ASSERT_TRUE(old.ok);
+  EXPECT_NEAR(old.goals(0, 0), old_x, 1e-5) << "the planner joined at nodes only";
+}
+
+TEST(GraphPlanner, StartsBetweenTwoNodesGoOnToTheGoalAheadNotBackToTheNodeBehind) {
+  MapPlanners d("dubins_hallway");
+  // the car is in the hallway between node 3 (x 3.75) and node 4 (x 4.75), the goal 0.5 ahead: joined at
+  // nodes only, the plan sent it back to (3.75, 1.75) first
+  expectStraightToTheGoal(d, p2(4.0f, 1.75f), p2(4.5f, 1.75f), 3.75f);
+  // between node 0 and junction A: straight to the goal, not past it to the junction (1.75) and back
+  expectStraightToTheGoal(d, p2(1.0f, 1.75f), p2(1.5f, 1.75f), 1.75f);
+  // a far goal: every goal of the plan lies ahead along the hallway, and the junction waypoints are kept
+  const PlanResult p = d.edges->plan(p2(1.0f, 1.75f), p2(5.25f, 1.75f));
+  ASSERT_TRUE(p.ok);
+  Matrix expect(2, 4);
+  expect << 1.75f, 2.75f, 3.75f, 4.75f, 1.75f, 1.75f, 1.75f, 1.75f;
+  ASSERT_EQ(p.goals.cols(), 5) << p.goals;
+  EXPECT_LT((p.goals.leftCols(4) - expect).norm(), 1e-5) << p.goals;
+
+  // mid-way along the maze's second corridor (from (5.5, 3.5) to (1.5, 3.5)), the goal a little ahead:
+  // HER's usual query (a later achieved goal of the same episode) gets that goal, not the corridor's end
+  expectStraightToTheGoal(MapPlanners("snake_maze5"), p2(3.2f, 3.4f), p2(2.4f, 3.6f), 1.5f);
+}
+
+/// 1000 random free start/goal pairs on each map: no plan is longer than the node-joined planner's, and the
+/// route still to go, planned afresh from each goal of the plan, decreases strictly from one goal to the next.
+void checkRoutesGoForward(const std::string& name) {
+  MapPlanners m(name);
+  Rng rng(7);
+  int shorter = 0;
+  for (int n = 0; n < 1000; ++n) {
+    const Vector a = m.freePoint(rng), b = m.freePoint(rng);
+    const Matrix route = m.edges->route(a, b), old = m.nodes->route(a, b);
+    ASSERT_GT(route.cols(), 0) << a.transpose() << " -> " << b.transpose();
+    ASSERT_GT(old.cols(), 0);
+    const double len = polylineLength(route), old_len = polylineLength(old);
+    ASSERT_LE(len, old_len + 1e-3) << name << ": " << a.transpose() << " -> " << b.transpose();
+    shorter += len < old_len - 1e-3;
+    const PlanResult p = m.edges->plan(a, b);
+    ASSERT_TRUE(p.ok) << p.message;
+    expectValid(m.map, a, b, p, m.cfg["planner"]["goal_spacing"].as<double>(), m.env->goalRadius());
+    double left = len;
+    for (Eigen::Index k = 0; k < p.goals.cols(); ++k) {
+      const Matrix rest = m.edges->route(p.goals.col(k), b);
+      ASSERT_GT(rest.cols(), 0);
+      const double now = polylineLength(rest);
+      ASSERT_LT(now, left - 1e-4) << name << ": from " << a.transpose() << " to " << b.transpose() << ", goal " << k << " "
+                                  << p.goals.col(k).transpose() << " leaves " << now << " to go, its predecessor " << left;
+      left = now;
+    }
+  }
+  std::printf("%s: %d of 1000 routes shorter than joining at nodes only, none longer\n", name.c_str(), shorter);
+  EXPECT_GT(shorter, 100);
+}
+
+TEST(GraphPlanner, RoutesAreNeverLongerThanJoiningAtNodesAndAlwaysGoForwardOnDubins) { checkRoutesGoForward("dubins_hallway"); }
+TEST(GraphPlanner, RoutesAreNeverLongerThanJoiningAtNodesAndAlwaysGoForwardOnSnakeMaze) { checkRoutesGoForward("snake_maze5"); }
+
+TEST(GraphPlanner, RefusesAnUnknownJoinRule) {
+  MapPlanners d("dubins_hallway");
+  YAML::Node bad = YAML::Clone(d.cfg["planner"]);
+  bad["join"] = "corners";
+  try {
+    GraphPlanner::fromYaml(bad, d.map, 0.1);
+    FAIL() << "join: corners was accepted";
+  } catch (const UsageError& e) {
+    EXPECT_NE(std::string(e.what()).find("'edges'"), std::string::npos) << e.what();
+  }
 }

@@ -29,6 +29,7 @@ start_heading_jitter: 0.25  # +- rad added to that axis
 planner:
   type: graph
   goal_spacing: 1.5    # the plan has a goal at least every 1.5 (3 cells) along the route
+  join: edges          # start and goal join the graph anywhere on an edge (nodes: only at nodes, the old rule)
   nodes:               # corridor centres: hallway, the two junctions, branch ends
     - [0.25, 1.75]     # 0 hallway start
     - [1.75, 1.75]     # 1 junction A

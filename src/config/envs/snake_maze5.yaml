@@ -44,6 +44,7 @@ start_margin: 0.3         # training starts and goals keep this distance from wa
 planner:
   type: graph
   goal_spacing: 2.0       # a goal at least every 2 along the route
+  join: edges          # start and goal join the graph anywhere on an edge (nodes: only at nodes, the old rule)
   nodes:                  # corridor ends, in route order from the start area
     - [1.5, 1.5]
     - [5.5, 1.5]
