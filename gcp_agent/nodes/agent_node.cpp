@@ -108,17 +108,20 @@ void runNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
 
   int episodes = 1;
   pnh.param("episodes", episodes, 1);
+  bool deterministic = true;  // watching a policy: its mean action; false samples as the paper's evaluation does
+  pnh.param("deterministic", deterministic, true);
   if (episodes < 1) throw core::UsageError("~episodes must be >= 1, got " + std::to_string(episodes));
   const std::string ckpt = (std::filesystem::path(run) / "checkpoint.bin").string();
   const long step = core::loadCheckpoint(ckpt, trainer.sac());
   std::string case_file;
   const auto cases = pnh.getParam("cases", case_file) && !case_file.empty() ? core::readCases(case_file, rules) : rules.evalCases();
-  core::Rng rng(cfg.seed * 5 + 4);
+  core::Rng rng = core::RunRngs::eval(cfg.seed, step, deterministic);
   int ok = 0, total = 0;
   for (std::size_t ci = 0; ci < cases.size() && ros::ok(); ++ci)
     for (int k = 0; k < episodes && ros::ok(); ++k) {
       const core::EpisodeOutcome o =
-          core::runEpisode(sim, rules, trainer.planner(), trainer.spec(), trainer.sac(), trainer.inputs(), cases[ci], rng, false, &reporter);
+          core::runEpisode(sim, rules, trainer.planner(), trainer.spec(), trainer.sac(), trainer.inputs(), cases[ci], rng, deterministic, false,
+                           &reporter);
       ++total;
       ok += o.success;
       ROS_INFO("agent_node: case %zu episode %d: %s in %d steps, %d goal switches", ci, k, o.success ? "reached" : "missed", o.steps, o.switches);

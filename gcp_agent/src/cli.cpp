@@ -7,8 +7,9 @@
 
 namespace gcp::agent {
 
-Args::Args(int argc, char** argv, const std::map<std::string, std::string>& flags, const std::string& usage)
-    : flags_(flags), usage_(usage) {
+Args::Args(int argc, char** argv, const std::map<std::string, std::string>& flags, const std::string& usage,
+           const std::map<std::string, std::string>& switches)
+    : flags_(flags), switches_(switches), usage_(usage) {
   for (int i = 1; i < argc; ++i) {
     std::string a = argv[i];
     if (a == "-h" || a == "--help") {
@@ -17,10 +18,15 @@ Args::Args(int argc, char** argv, const std::map<std::string, std::string>& flag
     }
     if (a.rfind("--", 0) != 0) throw core::UsageError("unexpected argument '" + a + "' (flags start with --; see --help)");
     std::string name = a.substr(2), value;
+    if (switches_.count(name)) {
+      values_[name] = "1";
+      continue;
+    }
     const auto eq = name.find('=');
     if (eq != std::string::npos) {
       value = name.substr(eq + 1);
       name = name.substr(0, eq);
+      if (switches_.count(name)) throw core::UsageError("--" + name + " is a switch and takes no value");
     } else {
       if (i + 1 >= argc) throw core::UsageError("--" + name + " needs a value");
       value = argv[++i];
@@ -28,6 +34,7 @@ Args::Args(int argc, char** argv, const std::map<std::string, std::string>& flag
     if (!flags_.count(name)) {
       std::string list;
       for (const auto& kv : flags_) list += " --" + kv.first;
+      for (const auto& kv : switches_) list += " --" + kv.first;
       throw core::UsageError("unknown flag --" + name + "; valid flags:" + list);
     }
     values_[name] = value;
@@ -55,7 +62,8 @@ long Args::getLong(const std::string& f, long fallback) const {
 
 std::string Args::usage() const {
   std::string s = usage_ + "\n";
-  for (const auto& kv : flags_) s += "  --" + kv.first + std::string(kv.first.size() < 16 ? 16 - kv.first.size() : 1, ' ') + kv.second + "\n";
+  for (const auto* m : {&flags_, &switches_})
+    for (const auto& kv : *m) s += "  --" + kv.first + std::string(kv.first.size() < 16 ? 16 - kv.first.size() : 1, ' ') + kv.second + "\n";
   return s;
 }
 

@@ -6,11 +6,13 @@
 
 namespace gcp::agent {
 
-/// Minimal --flag value parser: every flag takes one value; unknown flags are errors naming the valid ones.
+/// Minimal --flag parser: a flag takes one value, a switch none; unknown flags are errors naming the valid ones.
 class Args {
  public:
-  /// flags: name -> one-line help; parse throws core::UsageError on unknown or valueless flags.
-  Args(int argc, char** argv, const std::map<std::string, std::string>& flags, const std::string& usage);
+  /// flags: name -> one-line help; switches: name -> one-line help (given means on). Throws core::UsageError on
+  /// unknown or valueless flags and on a switch given a value.
+  Args(int argc, char** argv, const std::map<std::string, std::string>& flags, const std::string& usage,
+       const std::map<std::string, std::string>& switches = {});
   bool has(const std::string& f) const { return values_.count(f) > 0; }
   std::string get(const std::string& f, const std::string& fallback = "") const;
   /// Integer value, or UsageError "--flag expects an integer".
@@ -20,7 +22,7 @@ class Args {
   std::string usage() const;
 
  private:
-  std::map<std::string, std::string> flags_, values_;
+  std::map<std::string, std::string> flags_, switches_, values_;
   std::string usage_;
   bool help_ = false;
 };

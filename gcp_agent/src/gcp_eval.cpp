@@ -26,11 +26,13 @@ int main(int argc, char** argv) {
     const agent::Args args(argc, argv,
                            {{"run", "run folder written by gcp_train (required)"},
                             {"cases", "CSV with columns start and goal (default: the environment's evaluation set)"},
-                            {"checkpoint", "checkpoint file (default RUN/checkpoint.bin)"},
+                            {"checkpoint", "latest (RUN/checkpoint.bin, the default), best (RUN/best.bin: highest evaluation success) or a file"},
                             {"out", "folder for per-case results and trajectories (default RUN/eval_<cases>)"},
-                            {"episodes", "episodes per case (default 1 if deterministic, else the run's eval_episodes)"},
+                            {"episodes", "episodes per case (default the run's eval_episodes; 1 with --deterministic where the environment is deterministic)"},
                             {"planner", "graph | line | ompl: plan with this instead of the run's planner"}},
-                           "usage: gcp_eval --run DIR [--cases FILE.csv] [--planner TYPE] [--out DIR]");
+                           "usage: gcp_eval --run DIR [--checkpoint best] [--deterministic] [--cases FILE.csv] [--planner TYPE] [--out DIR]\n"
+                           "The policy samples its actions (SAC's stochastic policy, the paper's evaluation) unless --deterministic.",
+                           {{"deterministic", "act with tanh of the policy's mean instead of sampling"}});
     if (args.help()) {
       std::cout << args.usage();
       return 0;
@@ -42,11 +44,15 @@ int main(int argc, char** argv) {
     const std::string planner = args.get("planner", "");
     core::selectPlanner(cfg.env_config, planner);
     core::Trainer t(cfg);
-    const std::string ckpt = args.get("checkpoint", (run / "checkpoint.bin").string());
+    const std::string which = args.get("checkpoint", "latest");
+    const std::string ckpt = which == "latest" ? (run / "checkpoint.bin").string() : which == "best" ? (run / "best.bin").string() : which;
+    if (which == "best" && !fs::exists(ckpt))
+      throw core::UsageError(ckpt + " does not exist: the run was made before best.bin was kept; use --checkpoint latest");
     const long step = core::loadCheckpoint(ckpt, t.sac());
+    const bool deterministic = args.has("deterministic");
     core::Env& env = t.evalEnv();
     const auto cases = args.has("cases") ? core::readCases(args.get("cases"), env) : env.evalCases();
-    const int per_case = static_cast<int>(args.getLong("episodes", t.episodesPerCase()));
+    const int per_case = static_cast<int>(args.getLong("episodes", t.episodesPerCase(deterministic)));
     if (per_case < 1) throw core::UsageError("--episodes must be >= 1");
     const fs::path out = args.get("out", (run / ("eval_" + (args.has("cases") ? fs::path(args.get("cases")).stem().string() : "set") +
                                                  (planner.empty() ? "" : "_" + planner)))
@@ -54,8 +60,10 @@ int main(int argc, char** argv) {
     fs::create_directories(out);
 
     std::vector<core::EpisodeOutcome> outcomes;
-    core::Rng rng(cfg.seed * 5 + 4);
-    const core::EvalSummary s = core::evaluate(env, t.planner(), t.spec(), t.sac(), t.inputs(), cases, per_case, rng, &outcomes, true);
+    // the stream of the run's own evaluation at this step: on the run's evaluation set, the same figures as eval.csv
+    core::Rng rng = core::RunRngs::eval(cfg.seed, step, deterministic);
+    const core::EvalSummary s =
+        core::evaluate(env, t.planner(), t.spec(), t.sac(), t.inputs(), cases, per_case, rng, deterministic, &outcomes, true);
     std::ofstream res(out / "results.csv"), traj(out / "trajectories.csv");
     res << "case,episode,start,goal,success,steps,time_to_goal,return,goal_switches\n";
     traj << "case,episode,step,obs,bg,fg,action\n";
@@ -75,6 +83,8 @@ int main(int argc, char** argv) {
                 << " in " << o.steps << " steps, return " << o.ret << "\n";
     }
     std::cout << "checkpoint: " << ckpt << " (step " << step << ")\n";
+    std::cout << "policy: " << (deterministic ? "deterministic (tanh of the mean)" : "stochastic (sampled actions)") << ", " << per_case
+              << " episode" << (per_case == 1 ? "" : "s") << " per case\n";
     std::cout << "results: " << (out / "results.csv").string() << "\n";
     if (!std::isnan(s.mean_time_to_goal)) std::cout << "mean_time_to_goal: " << s.mean_time_to_goal << "\n";
     std::cout << "mean_return: " << s.mean_return << "\n";

@@ -6,6 +6,8 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <vector>
 #include <sstream>
 
 namespace fs = std::filesystem;
@@ -49,6 +51,7 @@ class Tools : public ::testing::Test {
     std::ofstream(dir_ / name) << text;
     return (dir_ / name).string();
   }
+  static std::string eval(const fs::path& cases) { return eval(cases.string()); }
   static std::string eval(const std::string& cases) { return std::string(GCP_EVAL) + " --run " + (dir_ / "run").string() + " --cases " + cases; }
   static fs::path dir_;
 };
@@ -70,11 +73,14 @@ TEST_F(Tools, TrainRefusesUnknownNamesWithExitCode2) {
 }
 
 TEST_F(Tools, TrainWritesTheRunFolder) {
-  for (const char* f : {"config.yaml", "train.csv", "eval.csv", "checkpoint.bin"}) EXPECT_TRUE(fs::exists(dir_ / "run" / f)) << f;
+  for (const char* f : {"config.yaml", "train.csv", "eval.csv", "checkpoint.bin", "best.bin"}) EXPECT_TRUE(fs::exists(dir_ / "run" / f)) << f;
   std::ifstream in(dir_ / "run" / "eval.csv");
   std::string header;
   std::getline(in, header);
-  EXPECT_EQ(header.rfind("step,success_rate,mean_time_to_goal,mean_return", 0), 0u);
+  EXPECT_EQ(header, "step,success_rate,mean_time_to_goal,mean_return,episodes,deterministic_success_rate");
+  std::string row;
+  std::getline(in, row);
+  EXPECT_EQ(row.substr(row.rfind(',', row.rfind(',') - 1)).substr(0, 4), ",50,") << row;  // 5 goals x 10 stochastic episodes
 }
 
 TEST_F(Tools, EvalRunsACaseFileAndPrintsSuccessRateLast) {
@@ -84,8 +90,65 @@ TEST_F(Tools, EvalRunsACaseFileAndPrintsSuccessRateLast) {
   std::ifstream res(dir_ / "run" / "eval_cases" / "results.csv");
   std::stringstream s;
   s << res.rdbuf();
-  EXPECT_EQ(lines(s.str()), 3) << s.str();  // header + 2 cases
+  EXPECT_EQ(lines(s.str()), 21) << s.str();  // header + 2 cases x 10 episodes of the stochastic policy
   EXPECT_TRUE(fs::exists(dir_ / "run" / "eval_cases" / "trajectories.csv"));
+  const Result d = run(eval(dir_ / "cases.csv") + " --deterministic --out " + (dir_ / "det").string());
+  ASSERT_EQ(d.code, 0) << d.out;
+  std::ifstream det(dir_ / "det" / "results.csv");
+  std::stringstream t;
+  t << det.rdbuf();
+  EXPECT_EQ(lines(t.str()), 3) << t.str();  // header + 2 cases, once each: car and policy are deterministic
+}
+
+namespace {
+/// The fields of eval.csv's last row and of its row with the highest success_rate (the latest on ties).
+std::map<std::string, std::string> evalRow(const fs::path& file, bool best) {
+  std::ifstream in(file);
+  std::string header, line;
+  std::getline(in, header);
+  std::vector<std::string> names, chosen;
+  std::stringstream hs(header);
+  for (std::string f; std::getline(hs, f, ',');) names.push_back(f);
+  double top = -1;
+  while (std::getline(in, line)) {
+    std::vector<std::string> f;
+    std::stringstream ls(line);
+    for (std::string v; std::getline(ls, v, ',');) f.push_back(v);
+    if (!best || std::stod(f[1]) >= top) {
+      top = std::stod(f[1]);
+      chosen = f;
+    }
+  }
+  std::map<std::string, std::string> row;
+  for (std::size_t i = 0; i < names.size() && i < chosen.size(); ++i) row[names[i]] = chosen[i];
+  return row;
+}
+}  // namespace
+
+TEST_F(Tools, EvalOfTheLatestAndTheBestCheckpointRepeatsTheRunsOwnEvaluations) {
+  const fs::path runs = dir_ / "run";
+  const std::string base = std::string(GCP_EVAL) + " --run " + runs.string() + " --out " + (dir_ / "again").string();
+  for (const bool best : {false, true}) {
+    const auto row = evalRow(runs / "eval.csv", best);
+    const std::string ckpt = best ? " --checkpoint best" : "";
+    Result r = run(base + ckpt);
+    ASSERT_EQ(r.code, 0) << r.out;
+    EXPECT_NE(r.out.find("(step " + row.at("step") + ")"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("stochastic (sampled actions), 10 episodes per case"), std::string::npos) << r.out;
+    EXPECT_EQ(lastLine(r.out), "success_rate: " + row.at("success_rate")) << r.out;
+    r = run(base + ckpt + " --deterministic");
+    ASSERT_EQ(r.code, 0) << r.out;
+    EXPECT_EQ(lastLine(r.out), "success_rate: " + row.at("deterministic_success_rate")) << r.out;
+  }
+  Result bad = run(base + " --deterministic=yes");
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_NE(bad.out.find("--deterministic is a switch and takes no value"), std::string::npos) << bad.out;
+  fs::remove(runs / "best.bin.moved");
+  fs::rename(runs / "best.bin", runs / "best.bin.moved");
+  bad = run(base + " --checkpoint best");
+  fs::rename(runs / "best.bin.moved", runs / "best.bin");
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_NE(bad.out.find("best.bin does not exist"), std::string::npos) << bad.out;
 }
 
 TEST_F(Tools, EvalRefusesBadCaseFilesWithExitCode2) {

@@ -31,7 +31,8 @@ std::vector<std::string> splitCsv(const std::string& line) {
 
 
 EpisodeOutcome runEpisode(StepSource& source, const Env& rules, const Planner& planner, const AgentSpec& spec, Sac& sac,
-                          const InputBuilder& inputs, const EvalCase& c, Rng& rng, bool record, TrainObserver* observer) {
+                          const InputBuilder& inputs, const EvalCase& c, Rng& rng, bool deterministic, bool record,
+                          TrainObserver* observer) {
   EpisodeOutcome o;
   const EpisodeStart s0 = source.resetTo(c);
   GoalTracker tracker(planner, spec);
@@ -44,7 +45,7 @@ EpisodeOutcome runEpisode(StepSource& source, const Env& rules, const Planner& p
     const Vector bg = spec.twoGoals() ? tracker.bg() : tracker.goal();
     const Vector fg = spec.twoGoals() ? tracker.fg() : bg;
     inputs.build(obs, ag, bg, fg, input);
-    const Vector a = sac.act(input, true, rng).col(0);
+    const Vector a = sac.act(input, deterministic, rng).col(0);
     if (record) {
       Vector col(obs.size() + 2 * bg.size() + a.size());
       col << obs, bg, fg, a;
@@ -73,20 +74,20 @@ EpisodeOutcome runEpisode(StepSource& source, const Env& rules, const Planner& p
 }
 
 EpisodeOutcome runEpisode(Env& env, const Planner& planner, const AgentSpec& spec, Sac& sac, const InputBuilder& inputs,
-                          const EvalCase& c, Rng& rng, bool record) {
+                          const EvalCase& c, Rng& rng, bool deterministic, bool record) {
   LocalStepSource local(env, rng);  // never draws: every episode starts from the case
-  return runEpisode(local, env, planner, spec, sac, inputs, c, rng, record);
+  return runEpisode(local, env, planner, spec, sac, inputs, c, rng, deterministic, record);
 }
 
 EvalSummary evaluate(Env& env, const Planner& planner, const AgentSpec& spec, Sac& sac, const InputBuilder& inputs,
-                     const std::vector<EvalCase>& cases, int episodes_per_case, Rng& rng,
+                     const std::vector<EvalCase>& cases, int episodes_per_case, Rng& rng, bool deterministic,
                      std::vector<EpisodeOutcome>* outcomes, bool record) {
   EvalSummary s;
   double ttg = 0;
   int ok = 0;
   for (const auto& c : cases)
     for (int k = 0; k < episodes_per_case; ++k) {
-      EpisodeOutcome o = runEpisode(env, planner, spec, sac, inputs, env.evalVariant(c, rng), rng, record);
+      EpisodeOutcome o = runEpisode(env, planner, spec, sac, inputs, env.evalVariant(c, rng), rng, deterministic, record);
       ++s.episodes;
       s.mean_return += o.ret;
       if (o.success) {

@@ -78,8 +78,14 @@ long loadCheckpoint(const std::string& path, Sac& sac) {
   return step;
 }
 
-RunRngs::RunRngs(std::uint64_t seed)
-    : init(seed * 5 + 0), env(seed * 5 + 1), act(seed * 5 + 2), learn(seed * 5 + 3), eval(seed * 5 + 4) {}
+RunRngs::RunRngs(std::uint64_t seed) : init(seed * 5 + 0), env(seed * 5 + 1), act(seed * 5 + 2), learn(seed * 5 + 3) {}
+
+Rng RunRngs::eval(std::uint64_t seed, long step, bool deterministic) {
+  // seed * 5 + 4 was the run's one evaluation stream; each evaluation now mixes in its step (Rng expands the
+  // seed with splitmix64, so neighbouring values give unrelated streams)
+  const std::uint64_t mix = 0x9E3779B97F4A7C15ULL * (2 * static_cast<std::uint64_t>(step) + (deterministic ? 2 : 1));
+  return Rng((seed * 5 + 4) ^ mix);
+}
 
 Trainer::Trainer(TrainConfig config, std::unique_ptr<Planner> planner)
     : config_(std::move(config)), spec_(AgentSpec::parse(config_.agent)), rngs_(config_.seed), planner_(std::move(planner)) {
@@ -95,8 +101,10 @@ Trainer::Trainer(TrainConfig config, std::unique_ptr<Planner> planner)
   buffer_ = std::make_unique<EpisodeBuffer>(config_.buffer_capacity, *env_, *planner_, spec_, config_.her);
 }
 
-EvalSummary Trainer::evaluateNow() {
-  return evaluate(*eval_env_, *planner_, spec_, *sac_, *inputs_, eval_env_->evalCases(), episodesPerCase(), rngs_.eval);
+EvalSummary Trainer::evaluateNow(long step, bool deterministic) {
+  Rng rng = RunRngs::eval(config_.seed, step, deterministic);
+  return evaluate(*eval_env_, *planner_, spec_, *sac_, *inputs_, eval_env_->evalCases(), episodesPerCase(deterministic), rng,
+                  deterministic);
 }
 
 void Trainer::run(const std::string& out, std::ostream& log, const RunOptions& options) {
@@ -109,8 +117,11 @@ void Trainer::run(const std::string& out, std::ostream& log, const RunOptions& o
   if (!train_csv || !eval_csv) throw UsageError("cannot write CSV files in " + out);
   train_csv << "step,episodes,episode_return,success,episode_length,goal_switches,critic_loss,actor_loss,alpha,entropy,q_mean,"
                "steps_per_s\n";
-  eval_csv << "step,success_rate,mean_time_to_goal,mean_return,episodes\n";
-  const std::string ckpt = (fs::path(out) / "checkpoint.bin").string();
+  // success_rate (and time to goal, return): the stochastic policy, eval_episodes per case (the paper's
+  // protocol); deterministic_success_rate: tanh of the mean, once per case where the environment is deterministic
+  eval_csv << "step,success_rate,mean_time_to_goal,mean_return,episodes,deterministic_success_rate\n";
+  const std::string ckpt = (fs::path(out) / "checkpoint.bin").string(), best_ckpt = (fs::path(out) / "best.bin").string();
+  double best_success = -1;
   std::ofstream transitions;
   if (options.transitions) {
     transitions.open(fs::path(out) / "transitions.csv");
@@ -135,12 +146,16 @@ void Trainer::run(const std::string& out, std::ostream& log, const RunOptions& o
   auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
 
   auto do_eval = [&](long step) {
-    const EvalSummary s = evaluateNow();
+    const EvalSummary s = evaluateNow(step, false), d = evaluateNow(step, true);
     progress.success_rate = s.success_rate;
     eval_csv << step << "," << num(s.success_rate) << "," << num(s.mean_time_to_goal) << "," << num(s.mean_return) << ","
-             << s.episodes << "\n";
+             << s.episodes << "," << num(d.success_rate) << "\n";
     eval_csv.flush();
     saveCheckpoint(ckpt, *sac_, step);
+    if (s.success_rate >= best_success) {  // the latest on ties
+      best_success = s.success_rate;
+      saveCheckpoint(best_ckpt, *sac_, step);
+    }
   };
   do_eval(0);
 

@@ -72,12 +72,17 @@ TEST(Training, CheckpointReproducesTheLastEvaluation) {
   for (const char* f : {"config.yaml", "train.csv", "eval.csv", "checkpoint.bin"}) EXPECT_TRUE(fs::exists(d / f)) << f;
   Trainer fresh(TrainConfig::fromYaml(YAML::LoadFile((d / "config.yaml").string())));
   EXPECT_EQ(loadCheckpoint((d / "checkpoint.bin").string(), fresh.sac()), 1500);
-  const EvalSummary s = fresh.evaluateNow();
+  const EvalSummary s = fresh.evaluateNow(1500, false), det = fresh.evaluateNow(1500, true);
   const std::string eval = slurp(d / "eval.csv");
   const std::string last = eval.substr(eval.rfind("1500,"));
   std::ostringstream expect;
   expect << "1500," << s.success_rate << ",";
   EXPECT_EQ(last.rfind(expect.str(), 0), 0u) << last;
+  std::ostringstream tail;
+  tail << "," << s.episodes << "," << det.success_rate << "\n";
+  EXPECT_EQ(s.episodes, 50);  // 5 goals x 10 episodes of the stochastic policy
+  EXPECT_EQ(det.episodes, 5);  // once each: the car and the mean action are deterministic
+  EXPECT_EQ(last.substr(last.size() - tail.str().size()), tail.str()) << last;
   fs::remove_all(d);
 }
 

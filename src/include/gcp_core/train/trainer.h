@@ -22,7 +22,10 @@ long loadCheckpoint(const std::string& path, Sac& sac);
 /// The random streams of a run, derived from its seed so that each consumer is independent of the others.
 struct RunRngs {
   explicit RunRngs(std::uint64_t seed);
-  Rng init, env, act, learn, eval;
+  /// The stream of the evaluation at `step` (its own for the deterministic policy): an evaluation does not
+  /// depend on the ones before it, so gcp_eval on a checkpoint repeats the run's evaluation at that step.
+  static Rng eval(std::uint64_t seed, long step, bool deterministic);
+  Rng init, env, act, learn;
 };
 
 /// How a training run is driven and what it writes besides its logs.
@@ -34,14 +37,15 @@ struct RunOptions {
 };
 
 /// One training run of Algorithm 1: act with the goal tracker, store whole episodes, one SAC update per
-/// step after the random phase, periodic evaluation, CSV logs and checkpoints in a run folder.
+/// step after the random phase, periodic evaluation, CSV logs and checkpoints in a run folder: the latest
+/// (checkpoint.bin) and the one of the highest evaluation success, the latest on ties (best.bin).
 /// Each step's update uses the episodes finished before that step, so it can run while the step is
 /// being simulated (see StepSource).
 class Trainer {
  public:
   /// `planner`: the planner of the acting-time tracker and of HER's bg' (nullptr: the environment's own).
   explicit Trainer(TrainConfig config, std::unique_ptr<Planner> planner = nullptr);
-  /// Train config.steps environment steps, writing out/config.yaml, train.csv, eval.csv, checkpoint.bin.
+  /// Train config.steps environment steps, writing out/config.yaml, train.csv, eval.csv, checkpoint.bin, best.bin.
   void run(const std::string& out, std::ostream& log, const RunOptions& options = {});
 
   const TrainConfig& config() const { return config_; }
@@ -51,10 +55,13 @@ class Trainer {
   const AgentSpec& spec() const { return spec_; }
   const InputBuilder& inputs() const { return *inputs_; }
   const EpisodeBuffer& buffer() const { return *buffer_; }
-  /// Episodes per evaluation case: 1 where policy and environment are deterministic, else eval_episodes.
-  int episodesPerCase() const { return eval_env_->deterministic() ? 1 : config_.eval_episodes; }
-  /// Evaluate the current policy on the environment's evaluation set.
-  EvalSummary evaluateNow();
+  /// Episodes per evaluation case: eval_episodes, or 1 where the policy is deterministic and so is the environment.
+  int episodesPerCase(bool deterministic) const {
+    return deterministic && eval_env_->deterministic() ? 1 : config_.eval_episodes;
+  }
+  /// Evaluate the current policy on the environment's evaluation set as the evaluation at `step` does: the
+  /// stochastic policy (the paper's protocol), or tanh of its mean.
+  EvalSummary evaluateNow(long step, bool deterministic);
 
  private:
   TrainConfig config_;
