@@ -66,7 +66,7 @@ int main(int argc, char** argv) {
         core::evaluate(env, t.planner(), t.spec(), t.sac(), t.inputs(), cases, per_case, rng, deterministic, &outcomes, true);
     std::ofstream res(out / "results.csv"), traj(out / "trajectories.csv");
     res << "case,episode,start,goal,success,steps,time_to_goal,return,goal_switches\n";
-    traj << "case,episode,step,obs,bg,fg,action\n";
+    traj << "case,episode,step,obs,bg,fg,action,q\n";
     const int od = env.obsDim(), gd = env.goalDim(), ad = env.actionDim();
     for (std::size_t i = 0; i < outcomes.size(); ++i) {
       const auto& o = outcomes[i];
@@ -77,7 +77,7 @@ int main(int argc, char** argv) {
       for (Eigen::Index k = 0; k < o.trajectory.cols(); ++k) {
         const auto c = o.trajectory.col(k);
         traj << ci << "," << ep << "," << k << "," << vec(c.head(od)) << "," << vec(c.segment(od, gd)) << "," << vec(c.segment(od + gd, gd))
-             << "," << vec(c.segment(od + 2 * gd, ad)) << "\n";
+             << "," << vec(c.segment(od + 2 * gd, ad)) << "," << c[od + 2 * gd + ad] << "\n";
       }
       std::cout << "case " << ci << " episode " << ep << ": goal (" << vec(cases[ci].goal) << ") " << (o.success ? "reached" : "missed")
                 << " in " << o.steps << " steps, return " << o.ret << "\n";

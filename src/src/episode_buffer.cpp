@@ -131,7 +131,13 @@ SacBatch EpisodeBuffer::sample(int n, const InputBuilder& inputs, Rng& rng, Samp
       finals.col(static_cast<Eigen::Index>(k)) = sg.fg.col(i);
     }
     const Matrix first = planner_.firstGoals(from, finals);
-    for (std::size_t k = 0; k < need_plan.size(); ++k) sg.next_bg.col(need_plan[k]) = first.col(static_cast<Eigen::Index>(k));
+    for (std::size_t k = 0; k < need_plan.size(); ++k) {
+      const Eigen::Index i = need_plan[k];
+      sg.next_bg.col(i) = first.col(static_cast<Eigen::Index>(k));
+      const Episode& ep = episodes_[sg.episode[i]];
+      const Vector motion = ep.ag.col(sg.step[i] + 1) - ep.ag.col(sg.step[i]);
+      sg.behind += (sg.next_bg.col(i) - ep.ag.col(sg.step[i] + 1)).dot(motion) < 0;
+    }
     sg.planner_queries = static_cast<int>(need_plan.size());
   }
 

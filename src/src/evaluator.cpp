@@ -46,9 +46,9 @@ EpisodeOutcome runEpisode(StepSource& source, const Env& rules, const Planner& p
     const Vector fg = spec.twoGoals() ? tracker.fg() : bg;
     inputs.build(obs, ag, bg, fg, input);
     const Vector a = sac.act(input, deterministic, rng).col(0);
-    if (record) {
-      Vector col(obs.size() + 2 * bg.size() + a.size());
-      col << obs, bg, fg, a;
+    if (record) {  // with the critic's value of the action taken: where along the way the policy loses hope
+      Vector col(obs.size() + 2 * bg.size() + a.size() + 1);
+      col << obs, bg, fg, a, sac.q(input, a)[0];
       cols.push_back(col);
     }
     source.begin(a);

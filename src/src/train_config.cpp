@@ -39,6 +39,21 @@ void overlay(YAML::Node& dst, const YAML::Node& src) {
   }
 }
 
+/// Overlay `src` onto the environment YAML `dst`, map into map; every key must already be there, so that a
+/// misspelt key is an error rather than a setting nobody reads.
+void mergeEnv(YAML::Node dst, const YAML::Node& src, const std::string& where) {
+  if (!src.IsMap()) throw UsageError(where + " must be a map");
+  for (const auto& kv : src) {
+    const auto k = kv.first.as<std::string>();
+    if (!dst[k]) throw UsageError("unknown key " + where + "." + k + ": the environment's YAML has no such key");
+    YAML::Node sub = dst[k];
+    if (kv.second.IsMap() && sub.IsMap())
+      mergeEnv(sub, kv.second, where + "." + k);
+    else
+      dst[k] = YAML::Clone(kv.second);
+  }
+}
+
 template <typename T>
 void read(const YAML::Node& n, const char* key, T& v, const std::string& where) {
   if (n[key]) v = as<T>(n[key], where + "." + key);
@@ -99,8 +114,13 @@ TrainConfig parse(const YAML::Node& n) {
 
 }  // namespace
 
-TrainConfig TrainConfig::resolve(const std::string& env, const std::string& agent, const YAML::Node& overrides) {
-  const YAML::Node env_config = loadEnvConfig(env);
+TrainConfig TrainConfig::resolve(const std::string& env, const std::string& agent, const YAML::Node& given) {
+  YAML::Node env_config = loadEnvConfig(env);
+  YAML::Node overrides = YAML::Clone(given);
+  if (overrides && overrides.IsMap() && overrides["env_config"]) {  // settings of the environment itself
+    mergeEnv(env_config, overrides["env_config"], "env_config");
+    overrides.remove("env_config");
+  }
   const AgentSpec spec = AgentSpec::parse(agent);
   YAML::Node n(YAML::NodeType::Map);
   n["env"] = env;

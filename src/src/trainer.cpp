@@ -48,6 +48,7 @@ struct Window {
   double ret = 0, success = 0, switches = 0, len = 0;
   int episodes = 0;
   double critic = 0, actor = 0, alpha = 0, entropy = 0, q = 0;
+  long sampled = 0, replanned = 0, behind = 0;  ///< HER: transitions, those whose bg' was replanned, of those behind
   int updates = 0;
 };
 }  // namespace
@@ -115,8 +116,10 @@ void Trainer::run(const std::string& out, std::ostream& log, const RunOptions& o
   }
   std::ofstream train_csv(fs::path(out) / "train.csv"), eval_csv(fs::path(out) / "eval.csv");
   if (!train_csv || !eval_csv) throw UsageError("cannot write CSV files in " + out);
+  // her_replanned: share of sampled transitions whose bg' the planner recomputed; her_bg_behind: share of those whose
+  // bg' lies behind the agent's motion (an unreachable next goal for a car); steps_per_s last (wall clock)
   train_csv << "step,episodes,episode_return,success,episode_length,goal_switches,critic_loss,actor_loss,alpha,entropy,q_mean,"
-               "steps_per_s\n";
+               "her_replanned,her_bg_behind,steps_per_s\n";
   // success_rate (and time to goal, return): the stochastic policy, eval_episodes per case (the paper's
   // protocol); deterministic_success_rate: tanh of the mean, once per case where the environment is deterministic
   eval_csv << "step,success_rate,mean_time_to_goal,mean_return,episodes,deterministic_success_rate\n";
@@ -188,7 +191,11 @@ void Trainer::run(const std::string& out, std::ostream& log, const RunOptions& o
     // the update sees only finished episodes, none of which this step can change
     if (step + 1 > config_.random_steps && buffer_->transitions() > 0) {
       for (int u = 0; u < config_.updates_per_step; ++u) {
-        const SacBatch b = buffer_->sample(config_.sac.batch_size, *inputs_, rngs_.learn);
+        SampledGoals sg;
+        const SacBatch b = buffer_->sample(config_.sac.batch_size, *inputs_, rngs_.learn, &sg);
+        w.sampled += config_.sac.batch_size;
+        w.replanned += sg.planner_queries;
+        w.behind += sg.behind;
         const SacStats st = sac_->update(b, rngs_.learn);
         w.critic += st.critic_loss;
         w.actor += st.actor_loss;
@@ -233,7 +240,8 @@ void Trainer::run(const std::string& out, std::ostream& log, const RunOptions& o
       const double e = std::max(1, w.episodes), u = std::max(1, w.updates);
       train_csv << done_steps << "," << w.episodes << "," << num(w.ret / e) << "," << num(w.success / e) << "," << num(w.len / e)
                 << "," << num(w.switches / e) << "," << num(w.critic / u) << "," << num(w.actor / u) << "," << num(w.alpha / u)
-                << "," << num(w.entropy / u) << "," << num(w.q / u) << "," << num(done_steps / elapsed()) << "\n";
+                << "," << num(w.entropy / u) << "," << num(w.q / u) << "," << num(static_cast<double>(w.replanned) / std::max(1L, w.sampled))
+                << "," << num(static_cast<double>(w.behind) / std::max(1L, w.replanned)) << "," << num(done_steps / elapsed()) << "\n";
       train_csv.flush();
       w = Window{};
     }

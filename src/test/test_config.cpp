@@ -69,3 +69,15 @@ TEST(EnvRegistry, ListsTheShippedEnvironments) {
   const auto names = environmentNames();
   EXPECT_NE(std::find(names.begin(), names.end(), "dubins_hallway"), names.end());
 }
+
+TEST(TrainConfig, EnvConfigOverridesChangeTheEnvironmentsYamlAndRefuseMisspeltKeys) {
+  YAML::Node over = YAML::Load("env_config: {planner: {join: nodes}, max_episode_steps: 60}");
+  const TrainConfig c = TrainConfig::resolve("dubins_hallway", "gcp2", over);
+  EXPECT_EQ(c.env_config["planner"]["join"].as<std::string>(), "nodes");
+  EXPECT_EQ(c.env_config["max_episode_steps"].as<int>(), 60);
+  EXPECT_EQ(c.env_config["planner"]["goal_spacing"].as<double>(), 1.5);  // the rest of the map is kept
+  EXPECT_EQ(TrainConfig::resolve("dubins_hallway", "gcp2", YAML::Node(YAML::NodeType::Map)).env_config["planner"]["join"].as<std::string>(),
+            "edges");
+  EXPECT_EQ(messageOf([] { TrainConfig::resolve("dubins_hallway", "gcp2", YAML::Load("env_config: {planer: {join: nodes}}")); }),
+            "unknown key env_config.planer: the environment's YAML has no such key");
+}

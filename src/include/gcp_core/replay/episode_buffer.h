@@ -45,7 +45,10 @@ struct SampledGoals {
   Matrix bg, fg, next_bg;  ///< goal_dim x B, as used in the target
   std::vector<int> episode, step;
   std::vector<bool> relabelled;
-  int planner_queries = 0;
+  int planner_queries = 0;  ///< transitions whose bg' was recomputed with the planner (bg reached, fg not)
+  /// Of those, the ones whose bg' lies behind the agent: against its motion in that step, (bg' - ag') . (ag' - ag) < 0.
+  /// A car that cannot turn round cannot reach such a goal; the planner joined only at nodes gave many.
+  int behind = 0;
 };
 
 /// Replay of whole episodes with relabelling at sample time: two-goal HER on the xGC-MDP for GCP agents,

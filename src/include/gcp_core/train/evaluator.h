@@ -18,7 +18,7 @@ struct EpisodeOutcome {
   int time_to_goal = -1;  ///< first step at which the final goal was reached, -1 if never
   float ret = 0.f;        ///< sum of the environment's rewards
   int switches = 0;
-  Matrix trajectory;      ///< rows: obs, bg, fg (conditioning), action; one column per step (filled on request)
+  Matrix trajectory;      ///< rows: obs, bg, fg (conditioning), action, min Q(s, bg, fg, a); a column per step (on request)
 };
 
 /// Aggregate over an evaluation set.

@@ -27,7 +27,8 @@ struct TrainConfig {
   YAML::Node env_config;  ///< the environment's YAML, embedded so a run folder is self-contained
 
   /// Defaults from the environment YAML (sections sac and train; sac_her_gamma for sac_her), then `overrides`
-  /// (a map with the same keys as config.yaml). Throws UsageError on unknown keys or bad values.
+  /// (a map with the same keys as config.yaml; its env_config map changes keys of the environment's YAML, for
+  /// example env_config: {planner: {join: nodes}}). Throws UsageError on unknown keys or bad values.
   static TrainConfig resolve(const std::string& env, const std::string& agent, const YAML::Node& overrides);
   /// Read a config.yaml written by toYaml().
   static TrainConfig fromYaml(const YAML::Node& node);
