@@ -89,10 +89,17 @@ SacBatch EpisodeBuffer::sample(int n, const InputBuilder& inputs, Rng& rng, Samp
 
   const bool two = spec_.twoGoals();
   for (int i = 0; i < n; ++i) {
-    const long flat = static_cast<long>(rng.uniformInt(0, transitions_ - 1));
-    const auto e = static_cast<std::size_t>(std::upper_bound(cumulative_.begin(), cumulative_.end(), flat) - cumulative_.begin());
+    std::size_t e = 0;
+    int t = 0;
+    if (her_.episode_first) {  // the paper's Alg. 2: an episode, then a step of it
+      e = static_cast<std::size_t>(rng.uniformInt(0, static_cast<long>(episodes_.size()) - 1));
+      t = static_cast<int>(rng.uniformInt(0, episodes_[e].length() - 1));
+    } else {
+      const long flat = static_cast<long>(rng.uniformInt(0, transitions_ - 1));
+      e = static_cast<std::size_t>(std::upper_bound(cumulative_.begin(), cumulative_.end(), flat) - cumulative_.begin());
+      t = static_cast<int>(flat - (e == 0 ? 0 : cumulative_[e - 1]));
+    }
     const Episode& ep = episodes_[e];
-    const int t = static_cast<int>(flat - (e == 0 ? 0 : cumulative_[e - 1]));
     const int tmax = ep.length();  // index of the last state
     Vector bg = ep.bg.col(t), fg = two ? Vector(ep.fg.col(t)) : bg;
     bool relabel = false;

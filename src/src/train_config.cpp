@@ -11,10 +11,11 @@ namespace {
 
 const std::set<std::string> kTrainKeys{"env",       "agent",        "seed",          "steps",   "random_steps",
                                         "eval_every", "eval_episodes", "buffer_capacity", "updates_per_step",
-                                        "threads",   "progress_seconds", "her",          "sac"};
+                                        "threads",   "progress_seconds", "her",          "sac",
+                                        "goal_deltas"};
 const std::set<std::string> kSacKeys{"hidden",   "gamma",      "actor_lr",    "critic_lr",   "alpha_lr", "tau",
                                       "batch_size", "init_alpha", "log_std_min", "log_std_max", "auto_alpha"};
-const std::set<std::string> kHerKeys{"relabel_prob", "mode"};
+const std::set<std::string> kHerKeys{"relabel_prob", "mode", "sampling"};
 
 void checkKeys(const YAML::Node& n, const std::set<std::string>& keys, const std::string& where) {
   if (!n) return;
@@ -102,13 +103,19 @@ TrainConfig parse(const YAML::Node& n) {
   }
   if (!(c.sac.gamma > 0 && c.sac.gamma < 1)) throw UsageError("sac.gamma must be in (0, 1)");
   if (c.sac.batch_size < 1) throw UsageError("sac.batch_size must be >= 1");
+  read(n, "goal_deltas", c.goal_deltas, "config");
   float prob = 0.8f;
-  std::string mode = "both";
+  std::string mode = "both", sampling = c.her.sampling();
   if (n["her"]) {
     read(n["her"], "relabel_prob", prob, "config.her");
     read(n["her"], "mode", mode, "config.her");
+    read(n["her"], "sampling", sampling, "config.her");
   }
   c.her = HerConfig::parse(mode, prob);
+  if (sampling != "transitions" && sampling != "episodes")
+    throw UsageError("her.sampling must be 'transitions' (uniform over stored steps) or 'episodes' (an episode, then a step: "
+                     "the paper's Alg. 2), got '" + sampling + "'");
+  c.her.episode_first = sampling == "episodes";
   return c;
 }
 
@@ -148,6 +155,9 @@ TrainConfig TrainConfig::fromYaml(const YAML::Node& node) {
   const YAML::Node env_config = copy["env_config"];
   if (!env_config) throw UsageError("config.yaml has no env_config section");
   copy.remove("env_config");
+  // run folders written before these keys existed used what they now select explicitly
+  if (!copy["goal_deltas"]) copy["goal_deltas"] = true;
+  if (!copy["her"]["sampling"]) copy["her"]["sampling"] = "transitions";
   TrainConfig c = parse(copy);
   c.env_config = env_config;
   return c;
@@ -168,6 +178,8 @@ YAML::Node TrainConfig::toYaml() const {
   n["progress_seconds"] = progress_seconds;
   n["her"]["mode"] = her.mode();
   n["her"]["relabel_prob"] = her.relabel_prob;
+  n["her"]["sampling"] = her.sampling();
+  n["goal_deltas"] = goal_deltas;
   n["sac"]["hidden"] = sac.hidden;
   n["sac"]["gamma"] = sac.gamma;
   n["sac"]["actor_lr"] = sac.actor_lr;

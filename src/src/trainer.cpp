@@ -97,7 +97,7 @@ Trainer::Trainer(TrainConfig config, std::unique_ptr<Planner> planner)
   if (planner_->goalDim() != env_->goalDim())
     throw UsageError("the planner plans " + std::to_string(planner_->goalDim()) + "-D goals, " + env_->name() + " has " +
                      std::to_string(env_->goalDim()) + "-D goals");
-  inputs_ = std::make_unique<InputBuilder>(*env_, spec_.twoGoals());
+  inputs_ = std::make_unique<InputBuilder>(*env_, spec_.twoGoals(), config_.goal_deltas);
   sac_ = std::make_unique<Sac>(inputs_->dim(), env_->actionDim(), config_.sac, rngs_.init);
   buffer_ = std::make_unique<EpisodeBuffer>(config_.buffer_capacity, *env_, *planner_, spec_, config_.her);
 }

@@ -17,12 +17,13 @@ bool xgcTerminal(const Env& env, const Eigen::Ref<const Matrix>& path, const Eig
   return env.failed(next_obs) || (env.goalsTerminal() && env.reached(path, fg));
 }
 
-InputBuilder::InputBuilder(const Env& env, bool two_goals)
+InputBuilder::InputBuilder(const Env& env, bool two_goals, bool deltas)
     : two_(two_goals),
       relative_(env.relativeGoals()),
+      deltas_(deltas),
       obs_dim_(env.obsDim()),
       goal_dim_(env.goalDim()),
-      dim_(env.obsDim() + (two_goals ? 2 : 1) * (relative_ ? 1 : 2) * env.goalDim()),
+      dim_(env.obsDim() + (two_goals ? 2 : 1) * (relative_ || !deltas ? 1 : 2) * env.goalDim()),
       oo_(env.obsOffset()),
       os_(env.obsScale()),
       go_(env.goalOffset()),
@@ -39,6 +40,10 @@ void InputBuilder::build(const Eigen::Ref<const Vector>& obs, const Eigen::Ref<c
     return;
   }
   out.segment(obs_dim_, g) = (bg - go_).cwiseQuotient(gs_);
+  if (!deltas_) {
+    if (two_) out.segment(obs_dim_ + g, g) = (fg - go_).cwiseQuotient(gs_);
+    return;
+  }
   if (two_) {
     out.segment(obs_dim_ + g, g) = (fg - go_).cwiseQuotient(gs_);
     out.segment(obs_dim_ + 2 * g, g) = (bg - ag).cwiseQuotient(ds_);

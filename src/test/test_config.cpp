@@ -81,3 +81,20 @@ TEST(TrainConfig, EnvConfigOverridesChangeTheEnvironmentsYamlAndRefuseMisspeltKe
   EXPECT_EQ(messageOf([] { TrainConfig::resolve("dubins_hallway", "gcp2", YAML::Load("env_config: {planer: {join: nodes}}")); }),
             "unknown key env_config.planer: the environment's YAML has no such key");
 }
+
+TEST(TrainConfig, ReplaySamplingAndGoalOffsetsRoundTripAndOldRunFoldersKeepWhatTheyUsed) {
+  const TrainConfig c = TrainConfig::resolve("dubins_hallway", "gcp2", YAML::Load("{her: {sampling: episodes}, goal_deltas: false}"));
+  EXPECT_TRUE(c.her.episode_first);
+  EXPECT_FALSE(c.goal_deltas);
+  const TrainConfig back = TrainConfig::fromYaml(YAML::Load(YAML::Dump(c.toYaml())));
+  EXPECT_TRUE(back.her.episode_first);
+  EXPECT_FALSE(back.goal_deltas);
+  YAML::Node old = c.toYaml();  // a config.yaml from before the keys
+  old["her"].remove("sampling");
+  old.remove("goal_deltas");
+  const TrainConfig legacy = TrainConfig::fromYaml(old);
+  EXPECT_FALSE(legacy.her.episode_first);
+  EXPECT_TRUE(legacy.goal_deltas);
+  EXPECT_NE(messageOf([] { TrainConfig::resolve("dubins_hallway", "gcp2", YAML::Load("{her: {sampling: steps}}")); }).find("her.sampling must be"),
+            std::string::npos);
+}

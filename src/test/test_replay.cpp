@@ -157,3 +157,22 @@ TEST(EpisodeBufferTest, DropsOldestEpisodesBeyondCapacity) {
   Rng rng(7);
   EXPECT_NO_THROW(buf.sample(64, in, rng));
 }
+
+TEST(EpisodeBufferTest, SamplesTransitionsUniformlyOrAnEpisodeFirstAsThePaperDoes) {
+  Fixture f;
+  for (const bool episode_first : {false, true}) {
+    HerConfig her = HerConfig::parse("none", 0.f);
+    her.episode_first = episode_first;
+    EpisodeBuffer buf(1000, f.env, f.counting, AgentSpec::parse("gcp2"), her);
+    buf.add(f.drive("gcp2", 2));   // a short episode: 2 of 20 transitions
+    buf.add(f.drive("gcp2", 18));  // a long one
+    InputBuilder inputs(f.env, true);
+    Rng rng(5);
+    SampledGoals g;
+    buf.sample(4000, inputs, rng, &g);
+    const double short_share = std::count(g.episode.begin(), g.episode.end(), 0) / 4000.0;
+    // uniform over transitions: 2 / 20; an episode first: 1 / 2
+    EXPECT_NEAR(short_share, episode_first ? 0.5 : 0.1, 0.03) << "episode_first " << episode_first;
+    for (std::size_t i = 0; i < g.step.size(); ++i) ASSERT_LT(g.step[i], buf.episode(g.episode[i]).length());
+  }
+}

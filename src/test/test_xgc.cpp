@@ -82,3 +82,15 @@ TEST(AgentSpec, ParsesNamesAndRefusesOthers) {
     EXPECT_NE(std::string(e.what()).find("expected sac_her, sac_her_seq, gcp_final or gcp<N>"), std::string::npos);
   }
 }
+
+TEST(InputBuilder, FeedsGoalOffsetsBesideAbsoluteGoalsOnlyWhenAsked) {
+  test::DubinsFixture f;
+  const InputBuilder with(f.env, true), without(f.env, true, false), one(f.env, false, false);
+  EXPECT_EQ(with.dim(), 4 + 4 * 2);  // obs, bg, fg, bg - ag, fg - ag
+  EXPECT_EQ(without.dim(), 4 + 2 * 2);  // the paper's (s, bg, fg)
+  EXPECT_EQ(one.dim(), 4 + 2);
+  const Vector obs = f.env.observation(), ag = f.env.achievedGoal();
+  const Vector bg = f.at(3.5f, 3.5f), fg = f.at(7.5f, 3.5f);
+  const Vector a = with.build(obs, ag, bg, fg), b = without.build(obs, ag, bg, fg);
+  EXPECT_LT((a.head(8) - b).norm(), 1e-6);  // the same normalised observation and goals, the offsets left out
+}

@@ -25,9 +25,14 @@ struct HerConfig {
   float relabel_prob = 0.8f;  ///< probability that a sampled transition is relabelled
   bool relabel_bg = true;     ///< replace bg_t by phi(s_k1)
   bool relabel_fg = true;     ///< replace fg by phi(s_k2)
+  /// How the buffer draws a transition: uniformly over all stored transitions (false), or an episode uniformly and
+  /// then a step of it (true, the paper's Alg. 2: short episodes, often the successful ones, weigh more).
+  bool episode_first = false;
   /// "both", "bg_only", "fg_only" or "none".
   static HerConfig parse(const std::string& mode, float prob);
   std::string mode() const;
+  /// "transitions" or "episodes" (episode_first).
+  std::string sampling() const { return episode_first ? "episodes" : "transitions"; }
 };
 
 }  // namespace gcp::core

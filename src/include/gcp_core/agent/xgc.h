@@ -13,11 +13,11 @@ bool xgcTerminal(const Env& env, const Eigen::Ref<const Matrix>& path, const Eig
                  const Eigen::Ref<const Vector>& fg);
 
 /// Builds network inputs from (observation, achieved goal, goals): normalised observation, normalised goals,
-/// and each goal relative to the achieved goal (on the environment's delta scale); only the relative goals
-/// where the environment's goals are relative. Two goals for GCP agents, one otherwise.
+/// and with `deltas` each goal relative to the achieved goal (on the environment's delta scale); only the relative
+/// goals where the environment's goals are relative. Two goals for GCP agents, one otherwise.
 class InputBuilder {
  public:
-  InputBuilder(const Env& env, bool two_goals);
+  InputBuilder(const Env& env, bool two_goals, bool deltas = true);
   int dim() const { return dim_; }
   /// Write one input column.
   void build(const Eigen::Ref<const Vector>& obs, const Eigen::Ref<const Vector>& ag, const Eigen::Ref<const Vector>& bg,
@@ -25,7 +25,7 @@ class InputBuilder {
   Vector build(const Vector& obs, const Vector& ag, const Vector& bg, const Vector& fg) const;
 
  private:
-  bool two_, relative_;
+  bool two_, relative_, deltas_;
   int obs_dim_, goal_dim_, dim_;
   Vector oo_, os_, go_, gs_, ds_;
 };

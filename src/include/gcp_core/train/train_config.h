@@ -22,6 +22,9 @@ struct TrainConfig {
   int updates_per_step = 1;
   int threads = 1;               ///< Eigen threads for the network maths
   double progress_seconds = 10;  ///< period of the progress line
+  /// Absolute-goal environments also feed the networks bg - ag and fg - ag beside (s, bg, fg) (ours; false: the
+  /// paper's input). Relative-goal environments see only the offsets either way.
+  bool goal_deltas = true;
   HerConfig her;
   SacConfig sac;
   YAML::Node env_config;  ///< the environment's YAML, embedded so a run folder is self-contained
