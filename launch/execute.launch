@@ -5,6 +5,7 @@
   <arg name="run" doc="run folder with config.yaml and checkpoint.bin (written by gcp_train)"/>
   <arg name="env" default="dubins_hallway" doc="environment name; must be the one the run was trained on"/>
   <arg name="episodes" default="1" doc="episodes per case"/>
+  <arg name="deterministic" default="true" doc="true: the policy's mean action (to watch it); false: sampled actions, as the paper's evaluation"/>
   <arg name="cases" default="eval_set" doc="CSV of cases with columns start and goal (eval_set: the environment's evaluation set)"/>
   <arg name="planner" default="service" doc="service: plans from planner_node; local: the same planner inside agent_node"/>
   <arg name="planner_type" default="yaml" doc="yaml: the environment YAML's planner; graph, line or ompl: that planner instead (OMPL settings: the YAML's ompl section)"/>
@@ -26,6 +27,7 @@
     <param name="mode" value="execute"/>
     <param name="run" value="$(arg run)"/>
     <param name="episodes" value="$(arg episodes)"/>
+    <param name="deterministic" value="$(arg deterministic)"/>
     <param if="$(eval arg('cases') != 'eval_set')" name="cases" value="$(arg cases)"/>
     <param name="planner" value="$(arg planner)"/>
     <param if="$(eval arg('planner_type') != 'yaml')" name="planner_type" value="$(arg planner_type)"/>

@@ -18,7 +18,7 @@ Sac::Sac(int input_dim, int action_dim, const SacConfig& config, Rng& rng)
       config_(config),
       actor_(input_dim, config.hidden, 2 * action_dim, rng),
       log_alpha_(std::log(config.init_alpha)),
-      target_entropy_(-static_cast<float>(action_dim)) {
+      target_entropy_(config.target_entropy_per_dim * static_cast<float>(action_dim)) {
   // The update allocates batch-sized temporaries; above glibc's mmap threshold each would be a fresh
   // mapping, page-faulted in and unmapped again on every update. Keep them on the heap.
   mallopt(M_MMAP_THRESHOLD, 256 << 20);

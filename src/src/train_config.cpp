@@ -14,7 +14,8 @@ const std::set<std::string> kTrainKeys{"env",       "agent",        "seed",     
                                         "threads",   "progress_seconds", "her",          "sac",
                                         "goal_deltas"};
 const std::set<std::string> kSacKeys{"hidden",   "gamma",      "actor_lr",    "critic_lr",   "alpha_lr", "tau",
-                                      "batch_size", "init_alpha", "log_std_min", "log_std_max", "auto_alpha"};
+                                      "batch_size", "init_alpha", "log_std_min", "log_std_max", "auto_alpha",
+                                      "target_entropy_per_dim"};
 const std::set<std::string> kHerKeys{"relabel_prob", "mode", "sampling"};
 
 void checkKeys(const YAML::Node& n, const std::set<std::string>& keys, const std::string& where) {
@@ -100,6 +101,7 @@ TrainConfig parse(const YAML::Node& n) {
     read(s, "log_std_min", c.sac.log_std_min, "config.sac");
     read(s, "log_std_max", c.sac.log_std_max, "config.sac");
     read(s, "auto_alpha", c.sac.auto_alpha, "config.sac");
+    read(s, "target_entropy_per_dim", c.sac.target_entropy_per_dim, "config.sac");
   }
   if (!(c.sac.gamma > 0 && c.sac.gamma < 1)) throw UsageError("sac.gamma must be in (0, 1)");
   if (c.sac.batch_size < 1) throw UsageError("sac.batch_size must be >= 1");
@@ -191,6 +193,7 @@ YAML::Node TrainConfig::toYaml() const {
   n["sac"]["log_std_min"] = sac.log_std_min;
   n["sac"]["log_std_max"] = sac.log_std_max;
   n["sac"]["auto_alpha"] = sac.auto_alpha;
+  n["sac"]["target_entropy_per_dim"] = sac.target_entropy_per_dim;
   n["env_config"] = env_config;
   return n;
 }

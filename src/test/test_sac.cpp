@@ -61,6 +61,27 @@ TEST(SacLearning, TemperatureMovesTowardsTheTargetEntropy) {
   }
 }
 
+TEST(SacLearning, TargetEntropyScalesWithTheActionDimensions) {
+  Rng rng(3);
+  SacConfig cfg;
+  cfg.hidden = {8};
+  EXPECT_FLOAT_EQ(Sac(4, 2, cfg, rng).targetEntropy(), -2.f);  // SAC's -dim(A)
+  cfg.target_entropy_per_dim = -0.5f;
+  EXPECT_FLOAT_EQ(Sac(4, 2, cfg, rng).targetEntropy(), -1.f);  // jaxrl's -dim(A) / 2
+  // a 1-D policy with log std near -2 has an entropy near -0.75: a target of -1 cools it, one of -0.25 heats it
+  cfg.log_std_min = -2.05f;
+  cfg.log_std_max = -1.95f;
+  for (const float per_dim : {-1.f, -0.25f}) {
+    cfg.target_entropy_per_dim = per_dim;
+    Sac sac(1, 1, cfg, rng);
+    for (int i = 0; i < 50; ++i) sac.update(banditBatch(sac, 32, rng), rng);
+    if (per_dim < -0.5f)
+      EXPECT_LT(sac.alpha(), 0.85f) << per_dim;
+    else
+      EXPECT_GT(sac.alpha(), 1.15f) << per_dim;
+  }
+}
+
 TEST(SacCheckpoint, RoundTripKeepsThePolicy) {
   std::srand(1);  // Matrix::Random draws from std::rand
   Rng rng(13);

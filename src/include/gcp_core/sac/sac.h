@@ -33,6 +33,8 @@ class Sac {
   SacStats update(const SacBatch& batch, Rng& rng);
 
   float alpha() const { return std::exp(log_alpha_); }
+  /// The entropy the temperature is tuned towards: target_entropy_per_dim x dim(A).
+  float targetEntropy() const { return target_entropy_; }
   int inputDim() const { return input_dim_; }
   int actionDim() const { return action_dim_; }
   const SacConfig& config() const { return config_; }

@@ -15,7 +15,10 @@ struct SacConfig {
   float init_alpha = 1.0f;            ///< initial temperature
   float log_std_min = -5.0f;          ///< lower bound of the policy's log standard deviation
   float log_std_max = 2.0f;           ///< upper bound of the policy's log standard deviation
-  bool auto_alpha = true;             ///< learn the temperature towards target entropy -dim(A)
+  bool auto_alpha = true;             ///< learn the temperature towards the target entropy
+  /// Target entropy per action dimension: -1 gives SAC's -dim(A) (Haarnoja et al. 2018); jaxrl's SAC, which the
+  /// xpag library wraps, uses -dim(A) / 2 (-0.5).
+  float target_entropy_per_dim = -1.0f;
 };
 
 }  // namespace gcp::core
