@@ -9,7 +9,7 @@ target_include_directories(gcp_cli PUBLIC src ${gcp_core_INCLUDE_DIRS})
 target_link_libraries(gcp_cli PUBLIC ${gcp_core_LIBRARIES} Eigen3::Eigen OpenMP::OpenMP_CXX yaml-cpp)
 target_compile_features(gcp_cli PUBLIC cxx_std_17)
 
-foreach(tool gcp_train gcp_eval gcp_bench)
+foreach(tool gcp_train gcp_eval gcp_bench gcp_probe)
   add_executable(${tool} src/${tool}.cpp)
   target_link_libraries(${tool} gcp_cli)
   install(TARGETS ${tool} RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

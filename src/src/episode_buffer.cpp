@@ -12,6 +12,11 @@ Matrix stack(const std::vector<Vector>& cols, Eigen::Index rows) {
 }
 }  // namespace
 
+bool goalBehind(const Eigen::Ref<const Vector>& to_goal, const Eigen::Ref<const Vector>& motion) {
+  const float n = to_goal.norm() * motion.norm();
+  return n > 0 && to_goal.dot(motion) < -0.5f * n;
+}
+
 void EpisodeWriter::begin(const Vector& obs, const Vector& ag, const Vector& env_goal) {
   obs_ = {obs};
   ag_ = {ag};
@@ -143,7 +148,7 @@ SacBatch EpisodeBuffer::sample(int n, const InputBuilder& inputs, Rng& rng, Samp
       sg.next_bg.col(i) = first.col(static_cast<Eigen::Index>(k));
       const Episode& ep = episodes_[sg.episode[i]];
       const Vector motion = ep.ag.col(sg.step[i] + 1) - ep.ag.col(sg.step[i]);
-      sg.behind += (sg.next_bg.col(i) - ep.ag.col(sg.step[i] + 1)).dot(motion) < 0;
+      sg.behind += goalBehind(sg.next_bg.col(i) - ep.ag.col(sg.step[i] + 1), motion);
     }
     sg.planner_queries = static_cast<int>(need_plan.size());
   }

@@ -117,7 +117,8 @@ void Trainer::run(const std::string& out, std::ostream& log, const RunOptions& o
   std::ofstream train_csv(fs::path(out) / "train.csv"), eval_csv(fs::path(out) / "eval.csv");
   if (!train_csv || !eval_csv) throw UsageError("cannot write CSV files in " + out);
   // her_replanned: share of sampled transitions whose bg' the planner recomputed; her_bg_behind: share of those whose
-  // bg' lies behind the agent's motion (an unreachable next goal for a car); steps_per_s last (wall clock)
+  // bg' lies behind the agent's motion, more than 120 degrees from it (goalBehind: a goal a car must turn round
+  // for); steps_per_s last (wall clock)
   train_csv << "step,episodes,episode_return,success,episode_length,goal_switches,critic_loss,actor_loss,alpha,entropy,q_mean,"
                "her_replanned,her_bg_behind,steps_per_s\n";
   // success_rate (and time to goal, return): the stochastic policy, eval_episodes per case (the paper's

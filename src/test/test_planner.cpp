@@ -8,6 +8,7 @@
 #include "dubins_fixture.h"
 #include "gcp_core/env/registry.h"
 #include "gcp_core/planner/graph_planner.h"
+#include "gcp_core/replay/episode_buffer.h"
 
 using namespace gcp::core;
 
@@ -245,4 +246,34 @@ TEST(GraphPlanner, RefusesAnUnknownJoinRule) {
   } catch (const UsageError& e) {
     EXPECT_NE(std::string(e.what()).find("'edges'"), std::string::npos) << e.what();
   }
+}
+
+TEST(GraphPlanner, ReplanningAtEachGoalOfAPlanKeepsTheNextGoalAheadOfTheCar) {
+  // the acting-time tracker replans where the car reaches its goal (eq. 3); arriving along the plan, a new
+  // first goal behind it (more than 120 degrees from the direction it came from) means turning round
+  MapPlanners d("dubins_hallway");
+  Rng rng(3);
+  int switches = 0, behind_edges = 0, behind_nodes = 0;
+  for (int i = 0; i < 1000; ++i) {
+    const Vector a = d.freePoint(rng), b = d.freePoint(rng);
+    for (const bool edges : {true, false}) {
+      const GraphPlanner& planner = edges ? *d.edges : *d.nodes;
+      const PlanResult p = planner.plan(a, b);
+      ASSERT_TRUE(p.ok);
+      Vector prev = a;
+      for (Eigen::Index k = 0; k + 1 < p.goals.cols(); ++k) {
+        const Vector at = p.goals.col(k), heading = at - prev;
+        const PlanResult next = planner.plan(at, b);
+        ASSERT_TRUE(next.ok);
+        const bool behind = goalBehind(next.goals.col(0) - at, heading);
+        (edges ? behind_edges : behind_nodes) += behind;
+        switches += edges;
+        prev = at;
+      }
+    }
+  }
+  std::printf("replans at a plan's goals with the next goal behind the car: %d of %d joined at edges, %d joined at nodes\n",
+              behind_edges, switches, behind_nodes);
+  EXPECT_EQ(behind_edges, 0);
+  EXPECT_GT(behind_nodes, switches / 20);
 }

@@ -46,10 +46,14 @@ struct SampledGoals {
   std::vector<int> episode, step;
   std::vector<bool> relabelled;
   int planner_queries = 0;  ///< transitions whose bg' was recomputed with the planner (bg reached, fg not)
-  /// Of those, the ones whose bg' lies behind the agent: against its motion in that step, (bg' - ag') . (ag' - ag) < 0.
-  /// A car that cannot turn round cannot reach such a goal; the planner joined only at nodes gave many.
+  /// Of those, the ones whose bg' lies behind the agent (goalBehind(bg' - ag', ag' - ag)). A car that cannot turn
+  /// round cannot reach such a goal; the planner joined only at nodes gave many.
   int behind = 0;
 };
+
+/// True where `to_goal` points more than 120 degrees away from `motion`: reaching the goal means turning round
+/// (a turn into a side corridor is 90 degrees). False when either is zero.
+bool goalBehind(const Eigen::Ref<const Vector>& to_goal, const Eigen::Ref<const Vector>& motion);
 
 /// Replay of whole episodes with relabelling at sample time: two-goal HER on the xGC-MDP for GCP agents,
 /// single-goal HER on the standard GC-MDP otherwise. Rewards and terminals are always recomputed.
