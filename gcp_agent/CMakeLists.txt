@@ -22,6 +22,7 @@ target_include_directories(agent_node PRIVATE src)  # ros_graph.h: the ROS adapt
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(gcp_agent_cli_tests test/test_cli.cpp)
   target_link_libraries(gcp_agent_cli_tests gtest_main)
-  target_compile_definitions(gcp_agent_cli_tests PRIVATE GCP_TRAIN="$<TARGET_FILE:gcp_train>" GCP_EVAL="$<TARGET_FILE:gcp_eval>")
-  add_dependencies(gcp_agent_cli_tests gcp_train gcp_eval)
+  target_compile_definitions(gcp_agent_cli_tests PRIVATE GCP_TRAIN="$<TARGET_FILE:gcp_train>" GCP_EVAL="$<TARGET_FILE:gcp_eval>"
+                             GCP_PROBE="$<TARGET_FILE:gcp_probe>")
+  add_dependencies(gcp_agent_cli_tests gcp_train gcp_eval gcp_probe)
 endif()

@@ -1,5 +1,6 @@
 #include "cli.h"
 
+#include <fstream>
 #include <iostream>
 #include <stdexcept>
 
@@ -65,6 +66,13 @@ std::string Args::usage() const {
   for (const auto* m : {&flags_, &switches_})
     for (const auto& kv : *m) s += "  --" + kv.first + std::string(kv.first.size() < 16 ? 16 - kv.first.size() : 1, ' ') + kv.second + "\n";
   return s;
+}
+
+std::string checkpointPath(const std::string& run, const std::string& which) {
+  const std::string path = which == "latest" ? run + "/checkpoint.bin" : which == "best" ? run + "/best.bin" : which;
+  if (which == "best" && !std::ifstream(path))
+    throw core::UsageError(path + " does not exist: the run was made before best.bin was kept; use --checkpoint latest");
+  return path;
 }
 
 int runTool(const std::string& tool, const std::function<int()>& body) {

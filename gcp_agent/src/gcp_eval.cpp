@@ -44,10 +44,7 @@ int main(int argc, char** argv) {
     const std::string planner = args.get("planner", "");
     core::selectPlanner(cfg.env_config, planner);
     core::Trainer t(cfg);
-    const std::string which = args.get("checkpoint", "latest");
-    const std::string ckpt = which == "latest" ? (run / "checkpoint.bin").string() : which == "best" ? (run / "best.bin").string() : which;
-    if (which == "best" && !fs::exists(ckpt))
-      throw core::UsageError(ckpt + " does not exist: the run was made before best.bin was kept; use --checkpoint latest");
+    const std::string ckpt = agent::checkpointPath(run.string(), args.get("checkpoint", "latest"));
     const long step = core::loadCheckpoint(ckpt, t.sac());
     const bool deterministic = args.has("deterministic");
     core::Env& env = t.evalEnv();

@@ -28,8 +28,7 @@ int main(int argc, char** argv) {
       if (!args.has(f)) throw core::UsageError(std::string("--") + f + " is required (see --help)");
     const std::string run = args.get("run");
     core::Trainer t(core::TrainConfig::fromYaml(core::loadYamlFile(run + "/config.yaml")));
-    const std::string which = args.get("checkpoint", "latest");
-    const long step = core::loadCheckpoint(which == "latest" ? run + "/checkpoint.bin" : which == "best" ? run + "/best.bin" : which, t.sac());
+    const long step = core::loadCheckpoint(agent::checkpointPath(run, args.get("checkpoint", "latest")), t.sac());
     const core::Env& env = t.evalEnv();
     const core::Vector obs = core::parseVector(args.get("obs"), "--obs"), ag = core::parseVector(args.get("ag"), "--ag");
     const core::Vector bg = core::parseVector(args.get("bg"), "--bg");

@@ -169,3 +169,15 @@ TEST_F(Tools, EvalRefusesBadCaseFilesWithExitCode2) {
   EXPECT_EQ(missing.code, 2);
   EXPECT_NE(missing.out.find("has no config.yaml"), std::string::npos);
 }
+
+TEST_F(Tools, ProbeShowsTheCriticOverAGridOfActionsAndRefusesWrongSizes) {
+  const std::string probe = std::string(GCP_PROBE) + " --run " + (dir_ / "run").string();
+  Result r = run(probe + " --obs '1.0 1.75 1 0' --ag '1.0 1.75' --bg '1.75 1.75' --fg '1.75 2.6' --grid 5");
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("checkpoint step 600"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("min Q over actions (a from -1 to 1):"), std::string::npos) << r.out;
+  EXPECT_EQ(lastLine(r.out).rfind("best grid action ", 0), 0u) << r.out;
+  r = run(probe + " --obs '1.0 1.75' --ag '1.0 1.75' --bg '1.75 1.75'");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.out.find("--obs has 2 values, dubins_hallway observes 4"), std::string::npos) << r.out;
+}
