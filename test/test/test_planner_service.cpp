@@ -43,6 +43,19 @@ TEST(PlannerNode, PlansOfTheEvaluationSetAreValid) {
   }
 }
 
+TEST(PlannerNode, AStartBetweenTwoNodesGetsTheGoalAheadNotTheNodeBehind) {
+  ASSERT_TRUE(ros::service::waitForService("plan_path", ros::Duration(20)));
+  // issue 10's two queries: joined only at nodes they answered (3.75, 1.75) and (1.75, 1.75) first
+  for (const auto& [from, goal] : std::vector<std::pair<std::vector<float>, std::vector<float>>>{
+           {{4.0f, 1.75f}, {4.5f, 1.75f}}, {{1.0f, 1.75f}, {1.5f, 1.75f}}}) {
+    const auto srv = call(from, goal);
+    ASSERT_TRUE(srv.response.success) << srv.response.message;
+    ASSERT_EQ(srv.response.goals.size(), 2u) << "one goal: the final goal itself";
+    EXPECT_FLOAT_EQ(srv.response.goals[0], goal[0]);
+    EXPECT_FLOAT_EQ(srv.response.goals[1], goal[1]);
+  }
+}
+
 TEST(PlannerNode, PublishesTheLastPlanAsAPath) {
   ros::NodeHandle nh;
   nav_msgs::PathConstPtr last;
