@@ -76,8 +76,14 @@ int main(int argc, char** argv) {
         traj << ci << "," << ep << "," << k << "," << vec(c.head(od)) << "," << vec(c.segment(od, gd)) << "," << vec(c.segment(od + gd, gd))
              << "," << vec(c.segment(od + 2 * gd, ad)) << "," << c[od + 2 * gd + ad] << "\n";
       }
-      std::cout << "case " << ci << " episode " << ep << ": goal (" << vec(cases[ci].goal) << ") " << (o.success ? "reached" : "missed")
-                << " in " << o.steps << " steps, return " << o.ret << "\n";
+      if (per_case == 1)
+        std::cout << "case " << ci << ": goal (" << vec(cases[ci].goal) << ") " << (o.success ? "reached" : "missed") << " in " << o.steps
+                  << " steps, return " << o.ret << "\n";
+      else if (ep + 1 == per_case) {  // one line per case: how many of its episodes reached the goal
+        int reached = 0;
+        for (int k = 0; k < per_case; ++k) reached += outcomes[i - k].success ? 1 : 0;
+        std::cout << "case " << ci << ": goal (" << vec(cases[ci].goal) << ") reached in " << reached << " of " << per_case << " episodes\n";
+      }
     }
     std::cout << "checkpoint: " << ckpt << " (step " << step << ")\n";
     std::cout << "policy: " << (deterministic ? "deterministic (tanh of the mean)" : "stochastic (sampled actions)") << ", " << per_case
