@@ -1,6 +1,7 @@
 #include "gcp_core/replay/episode_buffer.h"
 
 #include <algorithm>
+#include <limits>
 #include <stdexcept>
 
 namespace gcp::core {
@@ -90,6 +91,8 @@ SacBatch EpisodeBuffer::sample(int n, const InputBuilder& inputs, Rng& rng, Samp
   b.action.resize(env_.actionDim(), n);
   b.reward.resize(n);
   b.terminal.resize(n);
+  const bool clip = her_.clip_final && spec_.twoGoals() && env_.goalsTerminal();
+  if (clip) b.target_max = Vector::Constant(n, std::numeric_limits<float>::infinity());
   std::vector<Eigen::Index> need_plan;
 
   const bool two = spec_.twoGoals();
@@ -125,6 +128,7 @@ SacBatch EpisodeBuffer::sample(int n, const InputBuilder& inputs, Rng& rng, Samp
     b.reward[i] = xgcReward(env_, path, next_obs, bg);
     const bool term = xgcTerminal(env_, path, next_obs, fg);
     b.terminal[i] = term ? 1.f : 0.f;
+    if (clip && bg == fg) b.target_max[i] = 1.f;
     sg.bg.col(i) = bg;
     sg.fg.col(i) = fg;
     sg.next_bg.col(i) = bg;  // eq. 5, "otherwise" branch; the goal-fixed GC-MDP always keeps it

@@ -134,7 +134,8 @@ SacStats Sac::update(const SacBatch& b, Rng& rng) {
   const Eigen::RowVectorXf tq1 = targets_[0].forward(xn);
   const Eigen::RowVectorXf tq2 = targets_[1].forward(xn);
   const Eigen::ArrayXf soft = tq1.array().min(tq2.array()).transpose() - alpha * next.log_prob.array();
-  const Eigen::RowVectorXf y = (b.reward.array() + config_.gamma * (1.0f - b.terminal.array()) * soft).transpose();
+  Eigen::RowVectorXf y = (b.reward.array() + config_.gamma * (1.0f - b.terminal.array()) * soft).transpose();
+  if (b.target_max.size() == y.size()) y = y.cwiseMin(b.target_max.transpose());
 
   const Matrix x = criticInput(b.input, b.action);
   for (int i = 0; i < 2; ++i) {

@@ -16,7 +16,7 @@ const std::set<std::string> kTrainKeys{"env",       "agent",        "seed",     
 const std::set<std::string> kSacKeys{"hidden",   "gamma",      "actor_lr",    "critic_lr",   "alpha_lr", "tau",
                                       "batch_size", "init_alpha", "log_std_min", "log_std_max", "auto_alpha",
                                       "target_entropy_per_dim"};
-const std::set<std::string> kHerKeys{"relabel_prob", "mode", "sampling"};
+const std::set<std::string> kHerKeys{"relabel_prob", "mode", "sampling", "clip_final"};
 
 void checkKeys(const YAML::Node& n, const std::set<std::string>& keys, const std::string& where) {
   if (!n) return;
@@ -108,7 +108,9 @@ TrainConfig parse(const YAML::Node& n) {
   read(n, "goal_deltas", c.goal_deltas, "config");
   float prob = 0.8f;
   std::string mode = "both", sampling = c.her.sampling();
+  bool clip_final = c.her.clip_final;
   if (n["her"]) {
+    read(n["her"], "clip_final", clip_final, "config.her");
     read(n["her"], "relabel_prob", prob, "config.her");
     read(n["her"], "mode", mode, "config.her");
     read(n["her"], "sampling", sampling, "config.her");
@@ -118,6 +120,7 @@ TrainConfig parse(const YAML::Node& n) {
     throw UsageError("her.sampling must be 'transitions' (uniform over stored steps) or 'episodes' (an episode, then a step: "
                      "the paper's Alg. 2), got '" + sampling + "'");
   c.her.episode_first = sampling == "episodes";
+  c.her.clip_final = clip_final;
   return c;
 }
 
@@ -181,6 +184,7 @@ YAML::Node TrainConfig::toYaml() const {
   n["her"]["mode"] = her.mode();
   n["her"]["relabel_prob"] = her.relabel_prob;
   n["her"]["sampling"] = her.sampling();
+  n["her"]["clip_final"] = her.clip_final;
   n["goal_deltas"] = goal_deltas;
   n["sac"]["hidden"] = sac.hidden;
   n["sac"]["gamma"] = sac.gamma;

@@ -3,6 +3,8 @@
 // for the goals actually used, and the ablation switches relabel only what they name.
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include "dubins_fixture.h"
 #include "gcp_core/agent/goal_tracker.h"
 #include "gcp_core/replay/episode_buffer.h"
@@ -175,4 +177,29 @@ TEST(EpisodeBufferTest, SamplesTransitionsUniformlyOrAnEpisodeFirstAsThePaperDoe
     EXPECT_NEAR(short_share, episode_first ? 0.5 : 0.1, 0.03) << "episode_first " << episode_first;
     for (std::size_t i = 0; i < g.step.size(); ++i) ASSERT_LT(g.step[i], buf.episode(g.episode[i]).length());
   }
+}
+
+TEST(TwoGoalHer, ClipFinalCapsTheTargetWhereBgIsFgAndNowhereElse) {
+  Fixture f;
+  HerConfig her = HerConfig::parse("both", 0.8f);
+  her.clip_final = true;
+  EpisodeBuffer buf(1000, f.env, f.counting, AgentSpec::parse("gcp2"), her);
+  buf.add(f.drive("gcp2", 20));
+  InputBuilder inputs(f.env, true);
+  Rng rng(9);
+  SampledGoals g;
+  const SacBatch b = buf.sample(512, inputs, rng, &g);
+  ASSERT_EQ(b.target_max.size(), 512);
+  int capped = 0;
+  for (int i = 0; i < 512; ++i) {
+    const bool same = g.bg.col(i) == g.fg.col(i);
+    EXPECT_EQ(b.target_max[i], same ? 1.f : std::numeric_limits<float>::infinity()) << i;
+    capped += same;
+  }
+  EXPECT_GT(capped, 0);
+  EXPECT_LT(capped, 512);
+  her.clip_final = false;
+  EpisodeBuffer plain(1000, f.env, f.counting, AgentSpec::parse("gcp2"), her);
+  plain.add(f.drive("gcp2", 20));
+  EXPECT_EQ(plain.sample(8, inputs, rng).target_max.size(), 0);  // off by default: the paper's targets
 }

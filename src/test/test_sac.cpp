@@ -116,3 +116,22 @@ TEST(SacCheckpoint, RefusesAMismatchedNetwork) {
   a.save(ss);
   EXPECT_THROW(b.load(ss), UsageError);
 }
+
+TEST(SacLearning, TargetsAreClippedToTheLargestReturnGiven) {
+  // one-step episodes with reward 1: the critic learns Q = 1, or 0.5 where the batch says no return exceeds 0.5
+  for (const bool clip : {false, true}) {
+    Rng rng(4);
+    SacConfig cfg;
+    cfg.hidden = {16};
+    cfg.critic_lr = 3e-3f;
+    Sac sac(1, 1, cfg, rng);
+    for (int i = 0; i < 400; ++i) {
+      SacBatch b = banditBatch(sac, 32, rng);
+      b.reward.setOnes();
+      if (clip) b.target_max = Vector::Constant(32, 0.5f);
+      sac.update(b, rng);
+    }
+    const Vector q = sac.q(Matrix::Ones(1, 1), Matrix::Zero(1, 1));
+    EXPECT_NEAR(q[0], clip ? 0.5f : 1.0f, 0.1f) << "clip " << clip;
+  }
+}

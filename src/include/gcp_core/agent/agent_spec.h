@@ -28,6 +28,10 @@ struct HerConfig {
   /// How the buffer draws a transition: uniformly over all stored transitions (false), or an episode uniformly and
   /// then a step of it (true, the paper's Alg. 2: short episodes, often the successful ones, weigh more).
   bool episode_first = false;
+  /// Clip the TD target to 1 where bg = fg in goal-terminal environments: reaching that goal ends the episode
+  /// with reward 1, the largest return there (HER clips its targets to the returns possible, Andrychowicz et al.
+  /// 2017). Near pairs bg != fg are worth about 2, and an unclipped critic carries that over to bg = fg.
+  bool clip_final = false;
   /// "both", "bg_only", "fg_only" or "none".
   static HerConfig parse(const std::string& mode, float prob);
   std::string mode() const;

@@ -13,6 +13,7 @@ struct SacBatch {
   Vector reward;      ///< rewards r_t
   Vector terminal;    ///< 1 where the learning target does not bootstrap
   Matrix next_input;  ///< policy input at t + 1 (with the next conditioning goals)
+  Vector target_max;  ///< largest return possible from each transition (the target is clipped to it); empty: none
 };
 
 /// Figures of one gradient update, for logs.
