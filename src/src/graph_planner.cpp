@@ -140,6 +140,13 @@ Matrix GraphPlanner::route(const Eigen::Ref<const Vector>& from, const Eigen::Re
   return join_ == Join::Nodes ? routeByNodes(from, goal, why) : routeByEdges(from, goal, why);
 }
 
+std::vector<int> GraphPlanner::graphHops(int from, int to) const {
+  const int n = static_cast<int>(nodes_.cols());
+  std::vector<int> hops{from};
+  while (hops.back() != to) hops.push_back(next_[hops.back() * n + to]);
+  return hops;
+}
+
 Matrix GraphPlanner::routeByNodes(const Eigen::Ref<const Vector>& from, const Eigen::Ref<const Vector>& goal, std::string* why) const {
   const int n = static_cast<int>(nodes_.cols());
   std::vector<double> ds(n, kInf), dg(n, kInf);
@@ -169,8 +176,7 @@ Matrix GraphPlanner::routeByNodes(const Eigen::Ref<const Vector>& from, const Ei
              (std::all_of(ds.begin(), ds.end(), [](double d) { return d == kInf; }) ? "start " + formatPoint(from) : "goal " + formatPoint(goal));
     return Matrix();
   }
-  std::vector<int> hops{bi};
-  while (hops.back() != bj) hops.push_back(next_[hops.back() * n + bj]);
+  const std::vector<int> hops = graphHops(bi, bj);
   Matrix poly(2, static_cast<Eigen::Index>(hops.size() + 2));
   poly.col(0) = from;
   for (std::size_t k = 0; k < hops.size(); ++k) poly.col(static_cast<Eigen::Index>(k + 1)) = nodes_.col(hops[k]);
@@ -264,30 +270,32 @@ Matrix GraphPlanner::routeByEdges(const Eigen::Ref<const Vector>& from_ref, cons
     consider(off + (jg[e] - js[e]).norm(), off, [&] { return (Matrix(2, 4) << from, js[e], jg[e], goal).finished(); });
   }
   int bi = -1, bj = -1;
+  double graph_len = kInf, graph_off = 0;
   for (int i = 0; i < n; ++i) {
     if (as[i].len == kInf) continue;
     for (int j = 0; j < n; ++j) {
       if (ag[j].len == kInf || dist_[i * n + j] == kInf) continue;
       const double len = as[i].len + dist_[i * n + j] + ag[j].len, off = as[i].off + ag[j].off;
-      if (len + kOffGraphCost * off < best) {
-        best = len + kOffGraphCost * off;
-          bi = i;
+      if (len + kOffGraphCost * off < graph_len + kOffGraphCost * graph_off) {
+        graph_len = len;
+        graph_off = off;
+        bi = i;
         bj = j;
-        poly = Matrix();
       }
     }
   }
-  if (bi >= 0 && poly.cols() == 0) {
-    std::vector<int> hops{bi};
-    while (hops.back() != bj) hops.push_back(next_[hops.back() * n + bj]);
-    poly.resize(2, static_cast<Eigen::Index>(hops.size() + 4));
-    Eigen::Index c = 0;
-    poly.col(c++) = from;
-    poly.col(c++) = as[bi].via;
-    for (const int h : hops) poly.col(c++) = nodes_.col(h);
-    poly.col(c++) = ag[bj].via;
-    poly.col(c++) = goal;
-  }
+  if (bi >= 0)
+    consider(graph_len, graph_off, [&] {
+      const std::vector<int> hops = graphHops(bi, bj);
+      Matrix p(2, static_cast<Eigen::Index>(hops.size() + 4));
+      Eigen::Index c = 0;
+      p.col(c++) = from;
+      p.col(c++) = as[bi].via;
+      for (const int h : hops) p.col(c++) = nodes_.col(h);
+      p.col(c++) = ag[bj].via;
+      p.col(c++) = goal;
+      return p;
+    });
   if (poly.cols() == 0) {
     if (why != nullptr) {
       const bool start_sees = std::any_of(as.begin(), as.end(), [](const Access& a) { return a.len < kInf; });

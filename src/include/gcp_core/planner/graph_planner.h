@@ -37,6 +37,8 @@ class GraphPlanner : public Planner {
   Matrix route(const Eigen::Ref<const Vector>& from, const Eigen::Ref<const Vector>& goal, std::string* why = nullptr) const;
 
  private:
+  /// The nodes of the shortest graph path from node `from` to node `to`, both included.
+  std::vector<int> graphHops(int from, int to) const;
   Matrix routeByNodes(const Eigen::Ref<const Vector>& from, const Eigen::Ref<const Vector>& goal, std::string* why) const;
   Matrix routeByEdges(const Eigen::Ref<const Vector>& from, const Eigen::Ref<const Vector>& goal, std::string* why) const;
   GridMap map_;
