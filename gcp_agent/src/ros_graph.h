@@ -121,6 +121,7 @@ class RosSim : public core::StepSource {
     r.achieved_path = Eigen::Map<const core::Matrix>(last_.achieved_path.data(), gd, static_cast<Eigen::Index>(last_.achieved_path.size()) / gd);
     r.terminal = last_.terminal;
     r.truncated = last_.truncated;
+    r.absorbing = last_.absorbing;
     r.reward = last_.reward;
     return r;
   }

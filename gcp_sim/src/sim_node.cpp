@@ -140,6 +140,7 @@ class SimRos {
     if (r != nullptr) {
       s.terminal = r->terminal;
       s.truncated = r->truncated;
+      s.absorbing = r->absorbing;
       s.reward = r->reward;
       s.achieved_path.assign(r->achieved_path.data(), r->achieved_path.data() + r->achieved_path.size());
     }

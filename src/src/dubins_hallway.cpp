@@ -113,6 +113,7 @@ StepResult DubinsHallway::step(const Vector& action) {
   }
   th_ = std::remainder(th_, 2.0 * M_PI);
   r.obs = observation();
+  r.absorbing = stuck_;
   endGoalTerminalStep(r, ++t_, max_steps_);
   return r;
 }

@@ -25,6 +25,7 @@ void EpisodeWriter::begin(const Vector& obs, const Vector& ag, const Vector& env
   bg_.clear();
   fg_.clear();
   paths_.clear();
+  absorbing_.clear();
   env_goal_ = env_goal;
   terminal_ = false;
 }
@@ -34,6 +35,7 @@ void EpisodeWriter::add(const Vector& action, const Vector& bg, const Vector& fg
   bg_.push_back(bg);
   fg_.push_back(fg);
   paths_.push_back(step.achieved_path);
+  absorbing_.push_back(step.absorbing ? 1 : 0);
   obs_.push_back(step.obs);
   ag_.push_back(next_ag);
   terminal_ = step.terminal;
@@ -51,6 +53,7 @@ Episode EpisodeWriter::finish() {
   e.substeps = static_cast<int>(paths_[0].cols());
   e.paths.resize(g, static_cast<Eigen::Index>(paths_.size()) * e.substeps);
   for (std::size_t t = 0; t < paths_.size(); ++t) e.paths.middleCols(static_cast<Eigen::Index>(t) * e.substeps, e.substeps) = paths_[t];
+  if (std::find(absorbing_.begin(), absorbing_.end(), 1) != absorbing_.end()) e.absorbing = absorbing_;
   e.env_goal = env_goal_;
   e.env_terminal = terminal_;
   return e;
@@ -126,7 +129,8 @@ SacBatch EpisodeBuffer::sample(int n, const InputBuilder& inputs, Rng& rng, Samp
     const auto path = ep.path(t);
     const auto next_obs = ep.obs.col(t + 1);
     b.reward[i] = xgcReward(env_, path, next_obs, bg);
-    const bool term = xgcTerminal(env_, path, next_obs, fg);
+    // an absorbing s_{t+1} earns nothing after this step, under any goal: the target is r alone
+    const bool term = xgcTerminal(env_, path, next_obs, fg) || (her_.absorbing_terminal && ep.absorbingAfter(t));
     b.terminal[i] = term ? 1.f : 0.f;
     if (clip && bg == fg) b.target_max[i] = 1.f;
     sg.bg.col(i) = bg;

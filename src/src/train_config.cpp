@@ -12,7 +12,7 @@ namespace {
 const std::set<std::string> kTrainKeys{"env",       "agent",        "seed",          "steps",   "random_steps",
                                         "eval_every", "eval_episodes", "buffer_capacity", "updates_per_step",
                                         "threads",   "progress_seconds", "her",          "sac",
-                                        "goal_deltas"};
+                                        "goal_deltas", "absorbing_terminal"};
 const std::set<std::string> kSacKeys{"hidden",   "gamma",      "actor_lr",    "critic_lr",   "alpha_lr", "tau",
                                       "batch_size", "init_alpha", "log_std_min", "log_std_max", "auto_alpha",
                                       "target_entropy_per_dim"};
@@ -108,7 +108,8 @@ TrainConfig parse(const YAML::Node& n) {
   read(n, "goal_deltas", c.goal_deltas, "config");
   float prob = 0.8f;
   std::string mode = "both", sampling = c.her.sampling();
-  bool clip_final = c.her.clip_final;
+  bool clip_final = c.her.clip_final, absorbing_terminal = c.her.absorbing_terminal;
+  read(n, "absorbing_terminal", absorbing_terminal, "config");
   if (n["her"]) {
     read(n["her"], "clip_final", clip_final, "config.her");
     read(n["her"], "relabel_prob", prob, "config.her");
@@ -121,6 +122,7 @@ TrainConfig parse(const YAML::Node& n) {
                      "the paper's Alg. 2), got '" + sampling + "'");
   c.her.episode_first = sampling == "episodes";
   c.her.clip_final = clip_final;
+  c.her.absorbing_terminal = absorbing_terminal;
   return c;
 }
 
@@ -162,6 +164,7 @@ TrainConfig TrainConfig::fromYaml(const YAML::Node& node) {
   copy.remove("env_config");
   // run folders written before these keys existed used what they now select explicitly
   if (!copy["goal_deltas"]) copy["goal_deltas"] = true;
+  if (!copy["absorbing_terminal"]) copy["absorbing_terminal"] = false;
   if (!copy["her"]["sampling"]) copy["her"]["sampling"] = "transitions";
   TrainConfig c = parse(copy);
   c.env_config = env_config;
@@ -186,6 +189,7 @@ YAML::Node TrainConfig::toYaml() const {
   n["her"]["sampling"] = her.sampling();
   n["her"]["clip_final"] = her.clip_final;
   n["goal_deltas"] = goal_deltas;
+  n["absorbing_terminal"] = her.absorbing_terminal;
   n["sac"]["hidden"] = sac.hidden;
   n["sac"]["gamma"] = sac.gamma;
   n["sac"]["actor_lr"] = sac.actor_lr;

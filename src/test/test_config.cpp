@@ -83,18 +83,22 @@ TEST(TrainConfig, EnvConfigOverridesChangeTheEnvironmentsYamlAndRefuseMisspeltKe
 }
 
 TEST(TrainConfig, ReplaySamplingAndGoalOffsetsRoundTripAndOldRunFoldersKeepWhatTheyUsed) {
-  const TrainConfig c = TrainConfig::resolve("dubins_hallway", "gcp2", YAML::Load("{her: {sampling: episodes}, goal_deltas: false}"));
+  const TrainConfig c = TrainConfig::resolve("dubins_hallway", "gcp2", YAML::Load("{her: {sampling: episodes}, goal_deltas: false, absorbing_terminal: true}"));
   EXPECT_TRUE(c.her.episode_first);
   EXPECT_FALSE(c.goal_deltas);
+  EXPECT_TRUE(c.her.absorbing_terminal);
   const TrainConfig back = TrainConfig::fromYaml(YAML::Load(YAML::Dump(c.toYaml())));
   EXPECT_TRUE(back.her.episode_first);
   EXPECT_FALSE(back.goal_deltas);
+  EXPECT_TRUE(back.her.absorbing_terminal);
   YAML::Node old = c.toYaml();  // a config.yaml from before the keys
   old["her"].remove("sampling");
   old.remove("goal_deltas");
+  old.remove("absorbing_terminal");
   const TrainConfig legacy = TrainConfig::fromYaml(old);
   EXPECT_FALSE(legacy.her.episode_first);
   EXPECT_TRUE(legacy.goal_deltas);
+  EXPECT_FALSE(legacy.her.absorbing_terminal);
   EXPECT_NE(messageOf([] { TrainConfig::resolve("dubins_hallway", "gcp2", YAML::Load("{her: {sampling: steps}}")); }).find("her.sampling must be"),
             std::string::npos);
 }

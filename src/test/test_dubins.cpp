@@ -109,9 +109,11 @@ TEST(DubinsHallway, StuckOnWallContactUntilTheEnd) {
   int steps = 0;
   while (!env.stuck() && steps < 40) {
     r = env.step(v({0.f}));
+    EXPECT_EQ(r.absorbing, env.stuck());
     ++steps;
   }
   ASSERT_TRUE(env.stuck());
+  EXPECT_TRUE(r.absorbing);
   const float wall = 11.0f * f.cell;  // the hallway's end wall
   EXPECT_LT(r.obs[0], wall);
   EXPECT_GE(r.obs[0], wall - env.speed() / 5 - 1e-5);

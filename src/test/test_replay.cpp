@@ -33,8 +33,10 @@ struct Fixture : test::DubinsFixture {
   CountingPlanner counting{*planner};
 
   /// A straight drive down the hallway from cell (1.5, 3.5) towards the far end, acting as `agent`.
-  Episode drive(const char* agent, int steps) {
-    env.resetTo(pose(1.5f, 3.5f, 0.f), at(10.5f, 3.5f));
+  Episode drive(const char* agent, int steps) { return driveFrom(pose(1.5f, 3.5f, 0.f), at(10.5f, 3.5f), agent, steps); }
+  /// A straight drive from `start` (x y theta) with `goal` as the environment's goal.
+  Episode driveFrom(const Vector& start, const Vector& goal, const char* agent, int steps) {
+    env.resetTo(start, goal);
     GoalTracker t(counting, AgentSpec::parse(agent));
     t.reset(env.achievedGoal(), env.envGoal());
     EpisodeWriter w;
@@ -176,6 +178,45 @@ TEST(EpisodeBufferTest, SamplesTransitionsUniformlyOrAnEpisodeFirstAsThePaperDoe
     // uniform over transitions: 2 / 20; an episode first: 1 / 2
     EXPECT_NEAR(short_share, episode_first ? 0.5 : 0.1, 0.03) << "episode_first " << episode_first;
     for (std::size_t i = 0; i < g.step.size(); ++i) ASSERT_LT(g.step[i], buf.episode(g.episode[i]).length());
+  }
+}
+
+TEST(TwoGoalHer, AbsorbingStatesEndTheTargetOnlyWhenAsked) {
+  Fixture f;
+  // from (9.5, 3.5) straight on: the car hits the hallway's end wall after 6 steps and stays stuck; goal up a branch
+  const Episode ep = f.driveFrom(f.pose(9.5f, 3.5f, 0.f), f.at(3.5f, 5.2f), "gcp2", 20);
+  ASSERT_EQ(ep.length(), 20);
+  int stuck_steps = 0;
+  for (int t = 0; t < ep.length(); ++t) stuck_steps += ep.absorbingAfter(t);
+  EXPECT_GE(stuck_steps, 12);
+  EXPECT_LE(stuck_steps, 16);
+  EXPECT_FALSE(ep.absorbingAfter(0));
+  EXPECT_TRUE(ep.absorbingAfter(ep.length() - 1));
+  InputBuilder inputs(f.env, true);
+  for (const bool on : {false, true}) {
+    HerConfig her = HerConfig::parse("both", 0.8f);
+    her.absorbing_terminal = on;
+    EpisodeBuffer buf(1000, f.env, f.counting, AgentSpec::parse("gcp2"), her);
+    buf.add(ep);
+    Rng rng(11);
+    SampledGoals g;
+    const SacBatch b = buf.sample(1000, inputs, rng, &g);
+    int absorbing_samples = 0, ended = 0;
+    for (int i = 0; i < 1000; ++i) {
+      const int t = g.step[i];
+      const bool fg_reached = f.env.reached(ep.path(t), g.fg.col(i));
+      EXPECT_FLOAT_EQ(b.reward[i], f.env.reached(ep.path(t), g.bg.col(i)) ? 1.f : 0.f) << i;
+      if (ep.absorbingAfter(t)) {
+        ++absorbing_samples;
+        ended += b.terminal[i] == 1.f && !fg_reached;
+        EXPECT_EQ(b.terminal[i], (on || fg_reached) ? 1.f : 0.f) << "step " << t << " on " << on;
+      } else {
+        EXPECT_EQ(b.terminal[i], fg_reached ? 1.f : 0.f) << "step " << t << " on " << on;
+      }
+    }
+    EXPECT_GT(absorbing_samples, 500);
+    // relabelled goals at the stuck position are reached there; the environment's goal is not
+    if (on) EXPECT_GT(ended, 50); else EXPECT_EQ(ended, 0);
   }
 }
 

@@ -32,6 +32,11 @@ struct HerConfig {
   /// with reward 1, the largest return there (HER clips its targets to the returns possible, Andrychowicz et al.
   /// 2017). Near pairs bg != fg are worth about 2, and an unclipped critic carries that over to bg = fg.
   bool clip_final = false;
+  /// End the TD target at absorbing states (StepResult::absorbing: a Dubins car stuck on a wall until the episode
+  /// ends). Their value is 0 under any policy, the same as a terminal state's; bootstrapped, it is only learnt
+  /// through Q(s) <- gamma Q(s) and pulled up by the free states next to it. Not in the paper, whose Dubins
+  /// Hallway is terminal only at the goal (the environment's episode still is). Config key `absorbing_terminal`.
+  bool absorbing_terminal = false;
   /// "both", "bg_only", "fg_only" or "none".
   static HerConfig parse(const std::string& mode, float prob);
   std::string mode() const;

@@ -16,6 +16,9 @@ struct StepResult {
   Matrix achieved_path;  ///< goal_dim x substeps: phi after each sub-step; the last column is phi(s_{t+1})
   bool terminal = false;   ///< the environment's own episode end (its goal reached, or a failure)
   bool truncated = false;  ///< time limit; never stops bootstrapping
+  /// s_{t+1} is absorbing: no later action moves the agent again before the episode ends (a car stuck on a
+  /// wall), so no later reward can come; the environment's episode still runs to its limit.
+  bool absorbing = false;
   float reward = 0.f;      ///< reward w.r.t. the environment's goal
 };
 

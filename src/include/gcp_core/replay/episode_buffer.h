@@ -18,11 +18,13 @@ struct Episode {
   Matrix actions;  ///< action_dim x T
   Matrix paths;    ///< goal_dim x (T * substeps)
   Matrix bg, fg;   ///< goal_dim x T
+  std::vector<unsigned char> absorbing;  ///< T flags: s_{t+1} absorbing (StepResult::absorbing); empty: none is
   Vector env_goal;
   int substeps = 1;
   bool env_terminal = false;  ///< ended by the environment (not a time-out)
   int length() const { return static_cast<int>(actions.cols()); }
   auto path(int t) const { return paths.middleCols(static_cast<Eigen::Index>(t) * substeps, substeps); }
+  bool absorbingAfter(int t) const { return !absorbing.empty() && absorbing[static_cast<std::size_t>(t)] != 0; }
 };
 
 /// Builds an episode step by step.
@@ -36,6 +38,7 @@ class EpisodeWriter {
  private:
   std::vector<Vector> obs_, ag_, actions_, bg_, fg_;
   std::vector<Matrix> paths_;
+  std::vector<unsigned char> absorbing_;
   Vector env_goal_;
   bool terminal_ = false;
 };
