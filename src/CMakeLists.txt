@@ -58,8 +58,10 @@ if(CATKIN_ENABLE_TESTING)
     test/test_tabular.cpp
     test/test_config.cpp
     test/test_training.cpp
+    test/test_golden.cpp
   )
   target_link_libraries(gcp_core_tests gcp_core gtest_main)
+  target_compile_definitions(gcp_core_tests PRIVATE GCP_TEST_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/test")
 endif()
 
 install(TARGETS gcp_core ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION} LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
