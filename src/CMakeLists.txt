@@ -29,7 +29,9 @@ add_library(gcp_core
   src/mlp.cpp
   src/mujoco_sim.cpp
   src/ompl_planner.cpp
+  src/policy.cpp
   src/registry.cpp
+  src/run_folder.cpp
   src/sac.cpp
   src/snake_maze.cpp
   src/train_config.cpp

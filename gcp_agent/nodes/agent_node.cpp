@@ -24,6 +24,8 @@
 #include <filesystem>
 
 #include "gcp_core/env/registry.h"
+#include "gcp_core/train/evaluator.h"
+#include "gcp_core/train/run_folder.h"
 #include "gcp_core/train/trainer.h"
 #include "gcp_core/util/yaml_util.h"
 #include "ros_graph.h"
@@ -46,93 +48,100 @@ YAML::Node overridesFromParams(ros::NodeHandle& pnh) {
   return over;
 }
 
-void runNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
-  std::string mode, planner;
-  int listeners = 0;
-  pnh.param<std::string>("mode", mode, "execute");
-  pnh.param<std::string>("planner", planner, "service");
-  pnh.param("listeners", listeners, 0);
-  const bool linger = pnh.param("linger", false);
-  if (mode != "train" && mode != "execute") throw core::UsageError("~mode must be train or execute, got '" + mode + "'");
-  if (planner != "service" && planner != "local") throw core::UsageError("~planner must be service or local, got '" + planner + "'");
+/// The planner_node client, or nullptr for the core planner in this process (~planner local).
+std::unique_ptr<core::Planner> remotePlanner(ros::NodeHandle& nh, const std::string& planner, const core::TrainConfig& cfg) {
+  if (planner != "service") return nullptr;
+  return std::make_unique<RosPlanner>(nh, core::makeEnv(cfg.env_config)->goalDim());
+}
 
-  core::TrainConfig cfg;
-  std::string run;
-  if (mode == "train") {
-    if (!pnh.getParam("out", run)) throw core::UsageError("~out is required in train mode: the run folder to write");
-    std::string env, agent;
-    pnh.param<std::string>("env", env, "dubins_hallway");
-    pnh.param<std::string>("agent", agent, "gcp2");
-    cfg = core::TrainConfig::resolve(env, agent, overridesFromParams(pnh));
-  } else {
-    if (!pnh.getParam("run", run)) throw core::UsageError("~run is required in execute mode: a run folder written by gcp_train");
-    const std::filesystem::path dir(run);
-    if (!std::filesystem::exists(dir / "config.yaml")) throw core::UsageError(run + " has no config.yaml; is it a gcp_train run folder?");
-    cfg = core::TrainConfig::fromYaml(core::loadYamlFile((dir / "config.yaml").string()));
-  }
-  std::string planner_type;
-  pnh.param<std::string>("planner_type", planner_type, "");
-  core::selectPlanner(cfg.env_config, planner_type);  // the local planner's type (graph | line | ompl)
-  const std::unique_ptr<core::Env> probe = core::makeEnv(cfg.env_config);
-  std::unique_ptr<core::Planner> remote;
-  if (planner == "service") remote = std::make_unique<RosPlanner>(nh, probe->goalDim());
-  core::Trainer trainer(cfg, std::move(remote));
-  const core::Env& rules = trainer.evalEnv();  // goal reached and failure: the same environment's rules
-
-  RosSim sim(nh, rules);
-  Reporter reporter(nh, sim, trainer.sac());
+/// Wait for planner_node's services (when used), sim_node and the listeners asked for.
+void connect(const std::string& planner, RosSim& sim, Reporter& reporter, int listeners) {
   if (planner == "service") {
     if (!ros::service::waitForService("plan_path", ros::Duration(30)) || !ros::service::waitForService("next_goals", ros::Duration(5)))
       throw std::runtime_error("planner_node's services plan_path / next_goals not up within 30 s (or run with ~planner local)");
   }
   sim.connect(30);
   reporter.waitForListeners(listeners, 30);
+}
 
-  if (mode == "train") {
-    ROS_INFO("agent_node: training %s on %s, seed %lu, %ld steps -> %s (planner: %s)", cfg.agent.c_str(), cfg.env.c_str(),
-             static_cast<unsigned long>(cfg.seed), cfg.steps, run.c_str(), planner.c_str());
-    RosLogBuf buf;
-    std::ostream log(&buf);
-    core::RunOptions opt;
-    opt.source = &sim;
-    opt.observer = &reporter;
-    opt.log_prefix = "agent_node";
-    pnh.param("transitions", opt.transitions, false);
-    trainer.run(run, log, opt);
-    reporter.publish(true);
-    ROS_INFO("agent_node: done: %s/eval.csv (success_rate %g at step %ld), %lu goal switches published", run.c_str(),
-             reporter.progress().success_rate, cfg.steps, static_cast<unsigned long>(reporter.switches()));
-    if (linger) ros::waitForShutdown();  // the publishers, and so the latched status, live in this scope
-    return;
-  }
+void train(ros::NodeHandle& nh, ros::NodeHandle& pnh, const std::string& planner, const std::string& planner_type, int listeners, bool linger) {
+  std::string run, env, agent;
+  if (!pnh.getParam("out", run)) throw core::UsageError("~out is required in train mode: the run folder to write");
+  pnh.param<std::string>("env", env, "dubins_hallway");
+  pnh.param<std::string>("agent", agent, "gcp2");
+  core::TrainConfig cfg = core::TrainConfig::resolve(env, agent, overridesFromParams(pnh));
+  core::selectPlanner(cfg.env_config, planner_type);  // the local planner's type (graph | line | ompl)
+  core::Trainer trainer(cfg, remotePlanner(nh, planner, cfg));
+  RosSim sim(nh, trainer.evalEnv());  // goal reached and failure: the same environment's rules
+  Reporter reporter(nh, sim, trainer.sac());
+  connect(planner, sim, reporter, listeners);
+  ROS_INFO("agent_node: training %s on %s, seed %lu, %ld steps -> %s (planner: %s)", cfg.agent.c_str(), cfg.env.c_str(),
+           static_cast<unsigned long>(cfg.seed), cfg.steps, run.c_str(), planner.c_str());
+  RosLogBuf buf;
+  std::ostream log(&buf);
+  core::RunOptions opt;
+  opt.source = &sim;
+  opt.observer = &reporter;
+  opt.log_prefix = "agent_node";
+  pnh.param("transitions", opt.transitions, false);
+  trainer.run(run, log, opt);
+  reporter.publish(true);
+  ROS_INFO("agent_node: done: %s/eval.csv (success_rate %g at step %ld), %lu goal switches published", run.c_str(),
+           reporter.progress().success_rate, cfg.steps, static_cast<unsigned long>(reporter.switches()));
+  if (linger) ros::waitForShutdown();  // the publishers, and so the latched status, live in this scope
+}
 
+void execute(ros::NodeHandle& nh, ros::NodeHandle& pnh, const std::string& planner, const std::string& planner_type, int listeners, bool linger) {
+  std::string run;
+  if (!pnh.getParam("run", run)) throw core::UsageError("~run is required in execute mode: a run folder written by gcp_train");
+  if (!std::filesystem::exists(std::filesystem::path(run) / "config.yaml"))
+    throw core::UsageError(run + " has no config.yaml; is it a gcp_train run folder?");
+  core::TrainConfig probe = core::TrainConfig::fromYaml(core::loadYamlFile(run + "/config.yaml"));
+  core::selectPlanner(probe.env_config, planner_type);
+  core::LoadedRun loaded = core::loadRun(run, "latest", planner_type, remotePlanner(nh, planner, probe));
+  const core::Env& rules = *loaded.env;
+  RosSim sim(nh, rules);
+  Reporter reporter(nh, sim, loaded.policy->sac());
+  connect(planner, sim, reporter, listeners);
   int episodes = 1;
   pnh.param("episodes", episodes, 1);
   bool deterministic = true;  // watching a policy: its mean action; false samples as the paper's evaluation does
   pnh.param("deterministic", deterministic, true);
   if (episodes < 1) throw core::UsageError("~episodes must be >= 1, got " + std::to_string(episodes));
-  const std::string ckpt = (std::filesystem::path(run) / "checkpoint.bin").string();
-  const long step = core::loadCheckpoint(ckpt, trainer.sac());
   std::string case_file;
   const auto cases = pnh.getParam("cases", case_file) && !case_file.empty() ? core::readCases(case_file, rules) : rules.evalCases();
-  core::Rng rng = core::RunRngs::eval(cfg.seed, step, deterministic);
+  core::Rng rng = core::RunRngs::eval(loaded.config.seed, loaded.step, deterministic);
   int ok = 0, total = 0;
   for (std::size_t ci = 0; ci < cases.size() && ros::ok(); ++ci)
     for (int k = 0; k < episodes && ros::ok(); ++k) {
-      const core::EpisodeOutcome o =
-          core::runEpisode(sim, rules, trainer.planner(), trainer.spec(), trainer.sac(), trainer.inputs(), cases[ci], rng, deterministic, false,
-                           &reporter);
+      const core::EpisodeOutcome o = core::runEpisode(sim, rules, *loaded.policy, cases[ci], rng, deterministic, false, &reporter);
       ++total;
       ok += o.success;
       ROS_INFO("agent_node: case %zu episode %d: %s in %d steps, %d goal switches", ci, k, o.success ? "reached" : "missed", o.steps, o.switches);
     }
   core::TrainProgress& p = reporter.progress();
-  p.step = step;
+  p.step = loaded.step;
   p.success_rate = total > 0 ? static_cast<double>(ok) / total : 0.0;
   reporter.publish(true);
-  ROS_INFO("agent_node: success_rate: %g over %d episodes (checkpoint step %ld), %lu goal switches published", p.success_rate, total, step,
-           static_cast<unsigned long>(reporter.switches()));
+  ROS_INFO("agent_node: success_rate: %g over %d episodes (checkpoint step %ld), %lu goal switches published", p.success_rate, total,
+           loaded.step, static_cast<unsigned long>(reporter.switches()));
   if (linger) ros::waitForShutdown();
+}
+
+void runNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
+  std::string mode, planner, planner_type;
+  int listeners = 0;
+  pnh.param<std::string>("mode", mode, "execute");
+  pnh.param<std::string>("planner", planner, "service");
+  pnh.param<std::string>("planner_type", planner_type, "");
+  pnh.param("listeners", listeners, 0);
+  const bool linger = pnh.param("linger", false);
+  if (mode != "train" && mode != "execute") throw core::UsageError("~mode must be train or execute, got '" + mode + "'");
+  if (planner != "service" && planner != "local") throw core::UsageError("~planner must be service or local, got '" + planner + "'");
+  if (mode == "train")
+    train(nh, pnh, planner, planner_type, listeners, linger);
+  else
+    execute(nh, pnh, planner, planner_type, listeners, linger);
 }
 
 }  // namespace gcp::agent

@@ -68,13 +68,6 @@ std::string Args::usage() const {
   return s;
 }
 
-std::string checkpointPath(const std::string& run, const std::string& which) {
-  const std::string path = which == "latest" ? run + "/checkpoint.bin" : which == "best" ? run + "/best.bin" : which;
-  if (which == "best" && !std::ifstream(path))
-    throw core::UsageError(path + " does not exist: the run was made before best.bin was kept; use --checkpoint latest");
-  return path;
-}
-
 int runTool(const std::string& tool, const std::function<int()>& body) {
   try {
     return body();

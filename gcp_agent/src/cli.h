@@ -27,10 +27,6 @@ class Args {
   bool help_ = false;
 };
 
-/// The checkpoint a --checkpoint value names in a run folder: latest (checkpoint.bin), best (best.bin) or a file.
-/// Throws core::UsageError when best.bin is missing (a run made before it was kept).
-std::string checkpointPath(const std::string& run, const std::string& which);
-
 /// Run a tool body, mapping UsageError to a one-line "<tool>: error: ..." and exit code 2,
 /// and other exceptions to exit code 1.
 int runTool(const std::string& tool, const std::function<int()>& body);

@@ -6,9 +6,9 @@
 #include <sstream>
 
 #include "cli.h"
-#include "gcp_core/env/registry.h"
-#include "gcp_core/train/trainer.h"
-#include "gcp_core/util/yaml_util.h"
+#include "gcp_core/train/evaluator.h"
+#include "gcp_core/train/run_folder.h"
+#include "gcp_core/util/run_rngs.h"
 
 namespace {
 using namespace gcp;
@@ -39,17 +39,15 @@ int main(int argc, char** argv) {
     }
     if (!args.has("run")) throw core::UsageError("--run DIR is required (a folder written by gcp_train)");
     const fs::path run = args.get("run");
-    if (!fs::exists(run / "config.yaml")) throw core::UsageError(run.string() + " has no config.yaml; is it a gcp_train run folder?");
-    core::TrainConfig cfg = core::TrainConfig::fromYaml(core::loadYamlFile((run / "config.yaml").string()));
     const std::string planner = args.get("planner", "");
-    core::selectPlanner(cfg.env_config, planner);
-    core::Trainer t(cfg);
-    const std::string ckpt = agent::checkpointPath(run.string(), args.get("checkpoint", "latest"));
-    const long step = core::loadCheckpoint(ckpt, t.sac());
+    core::LoadedRun loaded = core::loadRun(run.string(), args.get("checkpoint", "latest"), planner);
+    const core::TrainConfig& cfg = loaded.config;
+    const std::string& ckpt = loaded.checkpoint;
+    const long step = loaded.step;
     const bool deterministic = args.has("deterministic");
-    core::Env& env = t.evalEnv();
+    core::Env& env = *loaded.env;
     const auto cases = args.has("cases") ? core::readCases(args.get("cases"), env) : env.evalCases();
-    const int per_case = static_cast<int>(args.getLong("episodes", t.episodesPerCase(deterministic)));
+    const int per_case = static_cast<int>(args.getLong("episodes", core::episodesPerCase(cfg, env, deterministic)));
     if (per_case < 1) throw core::UsageError("--episodes must be >= 1");
     const fs::path out = args.get("out", (run / ("eval_" + (args.has("cases") ? fs::path(args.get("cases")).stem().string() : "set") +
                                                  (planner.empty() ? "" : "_" + planner)))
@@ -60,7 +58,7 @@ int main(int argc, char** argv) {
     // the stream of the run's own evaluation at this step: on the run's evaluation set, the same figures as eval.csv
     core::Rng rng = core::RunRngs::eval(cfg.seed, step, deterministic);
     const core::EvalSummary s =
-        core::evaluate(env, t.planner(), t.spec(), t.sac(), t.inputs(), cases, per_case, rng, deterministic, &outcomes, true);
+        core::evaluate(env, *loaded.policy, cases, per_case, rng, deterministic, &outcomes, true);
     std::ofstream res(out / "results.csv"), traj(out / "trajectories.csv");
     res << "case,episode,start,goal,success,steps,time_to_goal,return,goal_switches\n";
     traj << "case,episode,step,obs,bg,fg,action,q\n";

@@ -5,7 +5,7 @@
 #include <iostream>
 
 #include "cli.h"
-#include "gcp_core/train/trainer.h"
+#include "gcp_core/train/run_folder.h"
 #include "gcp_core/util/yaml_util.h"
 
 int main(int argc, char** argv) {
@@ -27,9 +27,10 @@ int main(int argc, char** argv) {
     for (const char* f : {"run", "obs", "ag", "bg"})
       if (!args.has(f)) throw core::UsageError(std::string("--") + f + " is required (see --help)");
     const std::string run = args.get("run");
-    core::Trainer t(core::TrainConfig::fromYaml(core::loadYamlFile(run + "/config.yaml")));
-    const long step = core::loadCheckpoint(agent::checkpointPath(run, args.get("checkpoint", "latest")), t.sac());
-    const core::Env& env = t.evalEnv();
+    core::LoadedRun loaded = core::loadRun(run, args.get("checkpoint", "latest"));
+    const long step = loaded.step;
+    const core::Env& env = *loaded.env;
+    core::Policy& policy = *loaded.policy;
     const core::Vector obs = core::parseVector(args.get("obs"), "--obs"), ag = core::parseVector(args.get("ag"), "--ag");
     const core::Vector bg = core::parseVector(args.get("bg"), "--bg");
     const core::Vector fg = args.has("fg") ? core::parseVector(args.get("fg"), "--fg") : bg;
@@ -40,21 +41,21 @@ int main(int argc, char** argv) {
     if (ad > 2) throw core::UsageError(env.name() + " has " + std::to_string(ad) + " action dimensions; the grid covers 1 or 2");
     const int n = static_cast<int>(args.getLong("grid", 9));
     if (n < 2) throw core::UsageError("--grid must be >= 2");
-    const core::Vector input = t.inputs().build(obs, ag, bg, fg);
-    const core::Matrix out = t.sac().actor().forward(input);
+    const core::Vector input = policy.inputs().build(obs, ag, bg, fg);
+    const core::Matrix out = policy.sac().actor().forward(input);
     core::Rng rng(0);
-    const core::Vector mean_action = t.sac().act(input, true, rng).col(0);
-    std::cout << std::fixed << std::setprecision(4) << "checkpoint step " << step << ", alpha " << t.sac().alpha() << "\n";
+    const core::Vector mean_action = policy.sac().act(input, true, rng).col(0);
+    std::cout << std::fixed << std::setprecision(4) << "checkpoint step " << step << ", alpha " << policy.sac().alpha() << "\n";
     std::cout << "policy: tanh(mean) " << mean_action.transpose() << ", pre-tanh mean " << out.col(0).head(ad).transpose()
               << ", raw log std " << out.col(0).tail(ad).transpose() << "\n";
-    std::cout << "Q(s, bg, fg, tanh(mean)) " << t.sac().q(input, mean_action)[0] << "\n";
+    std::cout << "Q(s, bg, fg, tanh(mean)) " << policy.sac().q(input, mean_action)[0] << "\n";
     const int cells = ad == 1 ? n : n * n;
     core::Matrix acts(ad, cells);
     for (int k = 0; k < cells; ++k) {
       acts(0, k) = -1.f + 2.f * static_cast<float>(k % n) / (n - 1);
       if (ad == 2) acts(1, k) = -1.f + 2.f * static_cast<float>(k / n) / (n - 1);
     }
-    const core::Vector q = t.sac().q(input.replicate(1, cells), acts);
+    const core::Vector q = policy.sac().q(input.replicate(1, cells), acts);
     std::cout << "min Q over actions" << (ad == 2 ? " (rows: a[1] from -1 to 1; columns: a[0] from -1 to 1)" : " (a from -1 to 1)") << ":\n";
     for (int r = 0; r < (ad == 2 ? n : 1); ++r) {
       for (int c = 0; c < n; ++c) std::cout << (c ? " " : "") << std::setw(7) << q[r * n + c];

@@ -22,7 +22,7 @@
 
 #include "gcp_core/env/grid_map.h"
 #include "gcp_core/env/registry.h"
-#include "gcp_core/train/trainer.h"
+#include "gcp_core/util/run_rngs.h"
 
 namespace gcp::sim {
 

@@ -30,25 +30,21 @@ std::vector<std::string> splitCsv(const std::string& line) {
 }  // namespace
 
 
-EpisodeOutcome runEpisode(StepSource& source, const Env& rules, const Planner& planner, const AgentSpec& spec, Sac& sac,
-                          const InputBuilder& inputs, const EvalCase& c, Rng& rng, bool deterministic, bool record,
-                          TrainObserver* observer) {
+EpisodeOutcome runEpisode(StepSource& source, const Env& rules, Policy& policy, const EvalCase& c, Rng& rng, bool deterministic,
+                          bool record, TrainObserver* observer) {
   EpisodeOutcome o;
   const EpisodeStart s0 = source.resetTo(c);
-  GoalTracker tracker(planner, spec);
+  GoalTracker tracker(policy.planner(), policy.spec());
   tracker.reset(s0.achieved_goal, s0.env_goal);
   Vector obs = s0.obs, ag = s0.achieved_goal;
   std::vector<Vector> cols;
-  Vector input(inputs.dim());
   bool failed = false;
   for (int t = 0; t < rules.maxEpisodeSteps(); ++t) {
-    const Vector bg = spec.twoGoals() ? tracker.bg() : tracker.goal();
-    const Vector fg = spec.twoGoals() ? tracker.fg() : bg;
-    inputs.build(obs, ag, bg, fg, input);
-    const Vector a = sac.act(input, deterministic, rng).col(0);
+    const auto [bg, fg] = tracker.conditioning();
+    const Vector a = policy.act(obs, ag, bg, fg, deterministic, rng);
     if (record) {  // with the critic's value of the action taken: where along the way the policy loses hope
       Vector col(obs.size() + 2 * bg.size() + a.size() + 1);
-      col << obs, bg, fg, a, sac.q(input, a)[0];
+      col << obs, bg, fg, a, policy.q(obs, ag, bg, fg, a);
       cols.push_back(col);
     }
     source.begin(a);
@@ -73,21 +69,19 @@ EpisodeOutcome runEpisode(StepSource& source, const Env& rules, const Planner& p
   return o;
 }
 
-EpisodeOutcome runEpisode(Env& env, const Planner& planner, const AgentSpec& spec, Sac& sac, const InputBuilder& inputs,
-                          const EvalCase& c, Rng& rng, bool deterministic, bool record) {
+EpisodeOutcome runEpisode(Env& env, Policy& policy, const EvalCase& c, Rng& rng, bool deterministic, bool record) {
   LocalStepSource local(env, rng);  // never draws: every episode starts from the case
-  return runEpisode(local, env, planner, spec, sac, inputs, c, rng, deterministic, record);
+  return runEpisode(local, env, policy, c, rng, deterministic, record);
 }
 
-EvalSummary evaluate(Env& env, const Planner& planner, const AgentSpec& spec, Sac& sac, const InputBuilder& inputs,
-                     const std::vector<EvalCase>& cases, int episodes_per_case, Rng& rng, bool deterministic,
+EvalSummary evaluate(Env& env, Policy& policy, const std::vector<EvalCase>& cases, int episodes_per_case, Rng& rng, bool deterministic,
                      std::vector<EpisodeOutcome>* outcomes, bool record) {
   EvalSummary s;
   double ttg = 0;
   int ok = 0;
   for (const auto& c : cases)
     for (int k = 0; k < episodes_per_case; ++k) {
-      EpisodeOutcome o = runEpisode(env, planner, spec, sac, inputs, env.evalVariant(c, rng), rng, deterministic, record);
+      EpisodeOutcome o = runEpisode(env, policy, env.evalVariant(c, rng), rng, deterministic, record);
       ++s.episodes;
       s.mean_return += o.ret;
       if (o.success) {

@@ -13,8 +13,6 @@
 namespace gcp::core {
 namespace fs = std::filesystem;
 namespace {
-constexpr char kMagic[8] = {'G', 'C', 'P', 'C', 'K', 'P', 'T', '1'};
-
 std::string num(double v) {
   if (std::isnan(v)) return "nan";
   char buf[32];
@@ -53,59 +51,19 @@ struct Window {
 };
 }  // namespace
 
-void saveCheckpoint(const std::string& path, const Sac& sac, long step) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream os(tmp, std::ios::binary);
-    if (!os) throw UsageError("cannot write checkpoint " + tmp);
-    os.write(kMagic, sizeof kMagic);
-    const std::int64_t s = step;
-    os.write(reinterpret_cast<const char*>(&s), sizeof s);
-    sac.save(os);
-    if (!os) throw UsageError("writing checkpoint " + tmp + " failed (disk full?)");
-  }
-  fs::rename(tmp, path);
-}
-
-long loadCheckpoint(const std::string& path, Sac& sac) {
-  std::ifstream is(path, std::ios::binary);
-  if (!is) throw UsageError("cannot read checkpoint " + path);
-  char magic[8];
-  is.read(magic, sizeof magic);
-  if (!is || !std::equal(magic, magic + 8, kMagic)) throw UsageError(path + " is not a gcp checkpoint");
-  std::int64_t step = 0;
-  is.read(reinterpret_cast<char*>(&step), sizeof step);
-  sac.load(is);
-  return step;
-}
-
-RunRngs::RunRngs(std::uint64_t seed) : init(seed * 5 + 0), env(seed * 5 + 1), act(seed * 5 + 2), learn(seed * 5 + 3) {}
-
-Rng RunRngs::eval(std::uint64_t seed, long step, bool deterministic) {
-  // seed * 5 + 4 was the run's one evaluation stream; each evaluation now mixes in its step (Rng expands the
-  // seed with splitmix64, so neighbouring values give unrelated streams)
-  const std::uint64_t mix = 0x9E3779B97F4A7C15ULL * (2 * static_cast<std::uint64_t>(step) + (deterministic ? 2 : 1));
-  return Rng((seed * 5 + 4) ^ mix);
-}
-
 Trainer::Trainer(TrainConfig config, std::unique_ptr<Planner> planner)
-    : config_(std::move(config)), spec_(AgentSpec::parse(config_.agent)), rngs_(config_.seed), planner_(std::move(planner)) {
+    : config_(std::move(config)), rngs_(config_.seed) {
   Eigen::setNbThreads(config_.threads);
   env_ = makeEnv(config_.env_config);
   eval_env_ = makeEnv(config_.env_config);
-  if (!planner_) planner_ = makePlanner(config_.env_config, *env_);
-  if (planner_->goalDim() != env_->goalDim())
-    throw UsageError("the planner plans " + std::to_string(planner_->goalDim()) + "-D goals, " + env_->name() + " has " +
-                     std::to_string(env_->goalDim()) + "-D goals");
-  inputs_ = std::make_unique<InputBuilder>(*env_, spec_.twoGoals(), config_.goal_deltas);
-  sac_ = std::make_unique<Sac>(inputs_->dim(), env_->actionDim(), config_.sac, rngs_.init);
-  buffer_ = std::make_unique<EpisodeBuffer>(config_.buffer_capacity, *env_, *planner_, spec_, config_.her);
+  if (!planner) planner = makePlanner(config_.env_config, *env_);
+  policy_ = std::make_unique<Policy>(AgentSpec::parse(config_.agent), *env_, std::move(planner), config_.goal_deltas, config_.sac, rngs_.init);
+  buffer_ = std::make_unique<EpisodeBuffer>(config_.buffer_capacity, *env_, policy_->planner(), policy_->spec(), config_.her);
 }
 
 EvalSummary Trainer::evaluateNow(long step, bool deterministic) {
   Rng rng = RunRngs::eval(config_.seed, step, deterministic);
-  return evaluate(*eval_env_, *planner_, spec_, *sac_, *inputs_, eval_env_->evalCases(), episodesPerCase(deterministic), rng,
-                  deterministic);
+  return evaluate(*eval_env_, *policy_, eval_env_->evalCases(), episodesPerCase(deterministic), rng, deterministic);
 }
 
 void Trainer::run(const std::string& out, std::ostream& log, const RunOptions& options) {
@@ -139,7 +97,7 @@ void Trainer::run(const std::string& out, std::ostream& log, const RunOptions& o
   StepSource& source = options.source != nullptr ? *options.source : local;
   TrainProgress progress;
   progress.steps = config_.steps;
-  GoalTracker tracker(*planner_, spec_);
+  GoalTracker tracker(policy_->planner(), policy_->spec());
   EpisodeWriter writer;
   Window w;
   double ep_ret = 0;
@@ -155,15 +113,14 @@ void Trainer::run(const std::string& out, std::ostream& log, const RunOptions& o
     eval_csv << step << "," << num(s.success_rate) << "," << num(s.mean_time_to_goal) << "," << num(s.mean_return) << ","
              << s.episodes << "," << num(d.success_rate) << "\n";
     eval_csv.flush();
-    saveCheckpoint(ckpt, *sac_, step);
+    saveCheckpoint(ckpt, policy_->sac(), step);
     if (s.success_rate >= best_success) {  // the latest on ties
       best_success = s.success_rate;
-      saveCheckpoint(best_ckpt, *sac_, step);
+      saveCheckpoint(best_ckpt, policy_->sac(), step);
     }
   };
   do_eval(0);
 
-  Vector input(inputs_->dim());
   Vector obs, ag;
   long episode = 0;
   for (long step = 0; step < config_.steps; ++step) {
@@ -178,14 +135,12 @@ void Trainer::run(const std::string& out, std::ostream& log, const RunOptions& o
       need_reset = false;
       ++episode;
     }
-    const Vector bg = tracker.storedBg();
-    const Vector fg = spec_.twoGoals() ? tracker.fg() : bg;
+    const auto [bg, fg] = tracker.conditioning();
     Vector action(env.actionDim());
     if (step < config_.random_steps) {
       for (Eigen::Index k = 0; k < action.size(); ++k) action[k] = static_cast<float>(rngs_.act.uniform(-1.0, 1.0));
     } else {
-      inputs_->build(obs, ag, bg, fg, input);
-      action = sac_->act(input, false, rngs_.act).col(0);
+      action = policy_->act(obs, ag, bg, fg, false, rngs_.act);
     }
     source.begin(action);
 
@@ -193,11 +148,11 @@ void Trainer::run(const std::string& out, std::ostream& log, const RunOptions& o
     if (step + 1 > config_.random_steps && buffer_->transitions() > 0) {
       for (int u = 0; u < config_.updates_per_step; ++u) {
         SampledGoals sg;
-        const SacBatch b = buffer_->sample(config_.sac.batch_size, *inputs_, rngs_.learn, &sg);
+        const SacBatch b = buffer_->sample(config_.sac.batch_size, policy_->inputs(), rngs_.learn, &sg);
         w.sampled += config_.sac.batch_size;
         w.replanned += sg.planner_queries;
         w.behind += sg.behind;
-        const SacStats st = sac_->update(b, rngs_.learn);
+        const SacStats st = policy_->sac().update(b, rngs_.learn);
         w.critic += st.critic_loss;
         w.actor += st.actor_loss;
         w.alpha += st.alpha;

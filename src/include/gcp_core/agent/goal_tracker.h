@@ -1,5 +1,6 @@
 #pragma once
 #include <string>
+#include <utility>
 
 #include "gcp_core/agent/agent_spec.h"
 #include "gcp_core/env/env.h"
@@ -30,6 +31,8 @@ class GoalTracker {
   Vector goal() const { return spec_.kind == AgentSpec::Kind::SacHer ? env_goal_ : bg_; }
   /// The goal stored as "bg" in the replay buffer: bg for GCP, the conditioning goal otherwise.
   Vector storedBg() const { return spec_.twoGoals() ? bg_ : goal(); }
+  /// What the networks are conditioned on now, (bg, fg): bg and the GCP agents' fg, or the single goal twice.
+  std::pair<Vector, Vector> conditioning() const { return {storedBg(), spec_.twoGoals() ? fg() : storedBg()}; }
   const Matrix& plan() const { return plan_; }
   const GoalSwitch& lastSwitch() const { return last_; }
   int switches() const { return switches_; }

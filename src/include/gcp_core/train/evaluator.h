@@ -2,11 +2,8 @@
 #include <string>
 #include <vector>
 
-#include "gcp_core/agent/agent_spec.h"
-#include "gcp_core/agent/xgc.h"
+#include "gcp_core/agent/policy.h"
 #include "gcp_core/env/env.h"
-#include "gcp_core/planner/planner.h"
-#include "gcp_core/sac/sac.h"
 #include "gcp_core/train/step_source.h"
 
 namespace gcp::core {
@@ -30,16 +27,13 @@ struct EvalSummary {
 /// Run one episode from a case, stepping through `source`; `rules` (the same environment) judges goals and
 /// failures. The policy samples its actions from `rng` (the paper's evaluation: SAC's stochastic policy), or
 /// with `deterministic` takes tanh of its mean. The observer hears of every goal switch.
-EpisodeOutcome runEpisode(StepSource& source, const Env& rules, const Planner& planner, const AgentSpec& spec, Sac& sac,
-                          const InputBuilder& inputs, const EvalCase& c, Rng& rng, bool deterministic, bool record,
-                          TrainObserver* observer = nullptr);
+EpisodeOutcome runEpisode(StepSource& source, const Env& rules, Policy& policy, const EvalCase& c, Rng& rng, bool deterministic,
+                          bool record, TrainObserver* observer = nullptr);
 /// The same, stepping `env` in process.
-EpisodeOutcome runEpisode(Env& env, const Planner& planner, const AgentSpec& spec, Sac& sac, const InputBuilder& inputs,
-                          const EvalCase& c, Rng& rng, bool deterministic, bool record);
+EpisodeOutcome runEpisode(Env& env, Policy& policy, const EvalCase& c, Rng& rng, bool deterministic, bool record);
 /// Success rate, mean time to goal (successful episodes; NaN if none) and mean return over cases, each case
 /// run `episodes_per_case` times.
-EvalSummary evaluate(Env& env, const Planner& planner, const AgentSpec& spec, Sac& sac, const InputBuilder& inputs,
-                     const std::vector<EvalCase>& cases, int episodes_per_case, Rng& rng, bool deterministic,
+EvalSummary evaluate(Env& env, Policy& policy, const std::vector<EvalCase>& cases, int episodes_per_case, Rng& rng, bool deterministic,
                      std::vector<EpisodeOutcome>* outcomes = nullptr, bool record = false);
 
 /// Cases from a CSV with columns start and goal (values separated by spaces), checked against the environment's

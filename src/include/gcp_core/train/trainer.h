@@ -4,29 +4,19 @@
 #include <string>
 
 #include "gcp_core/agent/goal_tracker.h"
+#include "gcp_core/agent/policy.h"
 #include "gcp_core/agent/xgc.h"
 #include "gcp_core/env/env.h"
 #include "gcp_core/planner/planner.h"
 #include "gcp_core/replay/episode_buffer.h"
 #include "gcp_core/sac/sac.h"
 #include "gcp_core/train/evaluator.h"
+#include "gcp_core/train/run_folder.h"
 #include "gcp_core/train/step_source.h"
 #include "gcp_core/train/train_config.h"
+#include "gcp_core/util/run_rngs.h"
 
 namespace gcp::core {
-
-/// Save / load the learner's state with a header naming the step; atomic (written beside, then renamed).
-void saveCheckpoint(const std::string& path, const Sac& sac, long step);
-long loadCheckpoint(const std::string& path, Sac& sac);
-
-/// The random streams of a run, derived from its seed so that each consumer is independent of the others.
-struct RunRngs {
-  explicit RunRngs(std::uint64_t seed);
-  /// The stream of the evaluation at `step` (its own for the deterministic policy): an evaluation does not
-  /// depend on the ones before it, so gcp_eval on a checkpoint repeats the run's evaluation at that step.
-  static Rng eval(std::uint64_t seed, long step, bool deterministic);
-  Rng init, env, act, learn;
-};
 
 /// How a training run is driven and what it writes besides its logs.
 struct RunOptions {
@@ -49,28 +39,24 @@ class Trainer {
   void run(const std::string& out, std::ostream& log, const RunOptions& options = {});
 
   const TrainConfig& config() const { return config_; }
-  Sac& sac() { return *sac_; }
+  Policy& policy() { return *policy_; }
+  Sac& sac() { return policy_->sac(); }
   Env& evalEnv() { return *eval_env_; }
-  const Planner& planner() const { return *planner_; }
-  const AgentSpec& spec() const { return spec_; }
-  const InputBuilder& inputs() const { return *inputs_; }
+  const Planner& planner() const { return policy_->planner(); }
+  const AgentSpec& spec() const { return policy_->spec(); }
+  const InputBuilder& inputs() const { return policy_->inputs(); }
   const EpisodeBuffer& buffer() const { return *buffer_; }
   /// Episodes per evaluation case: eval_episodes, or 1 where the policy is deterministic and so is the environment.
-  int episodesPerCase(bool deterministic) const {
-    return deterministic && eval_env_->deterministic() ? 1 : config_.eval_episodes;
-  }
+  int episodesPerCase(bool deterministic) const { return core::episodesPerCase(config_, *eval_env_, deterministic); }
   /// Evaluate the current policy on the environment's evaluation set as the evaluation at `step` does: the
   /// stochastic policy (the paper's protocol), or tanh of its mean.
   EvalSummary evaluateNow(long step, bool deterministic);
 
  private:
   TrainConfig config_;
-  AgentSpec spec_;
   RunRngs rngs_;
   std::unique_ptr<Env> env_, eval_env_;
-  std::unique_ptr<Planner> planner_;
-  std::unique_ptr<InputBuilder> inputs_;
-  std::unique_ptr<Sac> sac_;
+  std::unique_ptr<Policy> policy_;
   std::unique_ptr<EpisodeBuffer> buffer_;
 };
 
