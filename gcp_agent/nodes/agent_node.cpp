@@ -114,7 +114,9 @@ void execute(ros::NodeHandle& nh, ros::NodeHandle& pnh, const std::string& plann
   int ok = 0, total = 0;
   for (std::size_t ci = 0; ci < cases.size() && ros::ok(); ++ci)
     for (int k = 0; k < episodes && ros::ok(); ++k) {
-      const core::EpisodeOutcome o = core::runEpisode(sim, rules, *loaded.policy, cases[ci], rng, deterministic, false, &reporter);
+      // the case as evaluate() runs it: with the environment's start noise (snake_maze5), drawn from the same stream
+      const core::EvalCase c = rules.evalVariant(cases[ci], rng);
+      const core::EpisodeOutcome o = core::runEpisode(sim, rules, *loaded.policy, c, rng, deterministic, false, &reporter);
       ++total;
       ok += o.success;
       ROS_INFO("agent_node: case %zu episode %d: %s in %d steps, %d goal switches", ci, k, o.success ? "reached" : "missed", o.steps, o.switches);
