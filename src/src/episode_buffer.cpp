@@ -94,6 +94,8 @@ SacBatch EpisodeBuffer::sample(int n, const InputBuilder& inputs, Rng& rng, Samp
   b.action.resize(env_.actionDim(), n);
   b.reward.resize(n);
   b.terminal.resize(n);
+  if (her_.n_step > 1) b.discount.resize(n);
+  sg.next_step.resize(n);
   const bool clip = her_.clip_final && spec_.twoGoals() && env_.goalsTerminal();
   if (clip) b.target_max = Vector::Constant(n, std::numeric_limits<float>::infinity());
   std::vector<Eigen::Index> need_plan;
@@ -126,17 +128,34 @@ SacBatch EpisodeBuffer::sample(int n, const InputBuilder& inputs, Rng& rng, Samp
       bg = fg = ep.ag.col(rng.uniformInt(t + 1, tmax));
       relabel = true;
     }
-    const auto path = ep.path(t);
-    const auto next_obs = ep.obs.col(t + 1);
-    b.reward[i] = xgcReward(env_, path, next_obs, bg);
-    // an absorbing s_{t+1} earns nothing after this step, under any goal: the target is r alone
-    const bool term = xgcTerminal(env_, path, next_obs, fg) || (her_.absorbing_terminal && ep.absorbingAfter(t));
+    // rewards of the (relabelled) goals from step t on: one step, or up to n_step with eq. 5's switches between
+    Vector bgk = bg;  // eq. 5, "otherwise" branch; the goal-fixed GC-MDP always keeps it
+    int k = t;
+    float ret = 0.f, disc = 1.f;
+    bool term = false, switch_last = false;
+    for (int m = 1;; ++m, ++k) {
+      const auto path = ep.path(k);
+      const auto next_obs = ep.obs.col(k + 1);
+      ret += disc * xgcReward(env_, path, next_obs, bgk);
+      disc *= her_.gamma;
+      // an absorbing s_{k+1} earns nothing after this step, under any goal: the target is the rewards alone
+      term = xgcTerminal(env_, path, next_obs, fg) || (her_.absorbing_terminal && ep.absorbingAfter(k));
+      const bool switched = two && !term && env_.reached(path, bgk);
+      if (term || m >= her_.n_step || k + 1 == tmax) {
+        switch_last = switched;  // its bg' comes from the batched planner call below
+        break;
+      }
+      if (switched) bgk = planner_.firstGoals(ep.ag.col(k + 1), fg).col(0);
+    }
+    b.reward[i] = ret;
     b.terminal[i] = term ? 1.f : 0.f;
+    if (her_.n_step > 1) b.discount[i] = disc;
     if (clip && bg == fg) b.target_max[i] = 1.f;
     sg.bg.col(i) = bg;
     sg.fg.col(i) = fg;
-    sg.next_bg.col(i) = bg;  // eq. 5, "otherwise" branch; the goal-fixed GC-MDP always keeps it
-    if (two && !term && env_.reached(path, bg)) need_plan.push_back(i);
+    sg.next_bg.col(i) = bgk;
+    sg.next_step[i] = k + 1;
+    if (switch_last) need_plan.push_back(i);
     b.action.col(i) = ep.actions.col(t);
     sg.episode[i] = static_cast<int>(e);
     sg.step[i] = t;
@@ -147,7 +166,7 @@ SacBatch EpisodeBuffer::sample(int n, const InputBuilder& inputs, Rng& rng, Samp
     Matrix from(g, static_cast<Eigen::Index>(need_plan.size())), finals(g, from.cols());
     for (std::size_t k = 0; k < need_plan.size(); ++k) {
       const Eigen::Index i = need_plan[k];
-      from.col(static_cast<Eigen::Index>(k)) = episodes_[sg.episode[i]].ag.col(sg.step[i] + 1);
+      from.col(static_cast<Eigen::Index>(k)) = episodes_[sg.episode[i]].ag.col(sg.next_step[i]);
       finals.col(static_cast<Eigen::Index>(k)) = sg.fg.col(i);
     }
     const Matrix first = planner_.firstGoals(from, finals);
@@ -155,8 +174,8 @@ SacBatch EpisodeBuffer::sample(int n, const InputBuilder& inputs, Rng& rng, Samp
       const Eigen::Index i = need_plan[k];
       sg.next_bg.col(i) = first.col(static_cast<Eigen::Index>(k));
       const Episode& ep = episodes_[sg.episode[i]];
-      const Vector motion = ep.ag.col(sg.step[i] + 1) - ep.ag.col(sg.step[i]);
-      sg.behind += goalBehind(sg.next_bg.col(i) - ep.ag.col(sg.step[i] + 1), motion);
+      const Vector motion = ep.ag.col(sg.next_step[i]) - ep.ag.col(sg.next_step[i] - 1);
+      sg.behind += goalBehind(sg.next_bg.col(i) - ep.ag.col(sg.next_step[i]), motion);
     }
     sg.planner_queries = static_cast<int>(need_plan.size());
   }
@@ -167,7 +186,8 @@ SacBatch EpisodeBuffer::sample(int n, const InputBuilder& inputs, Rng& rng, Samp
     const Episode& ep = episodes_[sg.episode[i]];
     const int t = sg.step[i];
     inputs.build(ep.obs.col(t), ep.ag.col(t), sg.bg.col(i), sg.fg.col(i), b.input.col(i));
-    inputs.build(ep.obs.col(t + 1), ep.ag.col(t + 1), sg.next_bg.col(i), sg.fg.col(i), b.next_input.col(i));
+    const int s = sg.next_step[i];
+    inputs.build(ep.obs.col(s), ep.ag.col(s), sg.next_bg.col(i), sg.fg.col(i), b.next_input.col(i));
   }
   if (out != nullptr) *out = std::move(sg);
   return b;

@@ -128,13 +128,16 @@ SacStats Sac::update(const SacBatch& b, Rng& rng) {
   SacStats st;
   const float alpha = this->alpha();
 
-  // Critic target: r + gamma (1 - term) (min Q_targ(s', a') - alpha log pi(a'|s')).
+  // Critic target: r + gamma (1 - term) (min Q_targ(s', a') - alpha log pi(a'|s')); an m-step return has its
+  // discounted reward sum in r, the state m steps on in s' and gamma^m in b.discount.
   const Sample next = sampleWithNoise(b.next_input, noise(b.next_input.cols(), rng));
   const Matrix xn = criticInput(b.next_input, next.action);
   const Eigen::RowVectorXf tq1 = targets_[0].forward(xn);
   const Eigen::RowVectorXf tq2 = targets_[1].forward(xn);
   const Eigen::ArrayXf soft = tq1.array().min(tq2.array()).transpose() - alpha * next.log_prob.array();
-  Eigen::RowVectorXf y = (b.reward.array() + config_.gamma * (1.0f - b.terminal.array()) * soft).transpose();
+  Eigen::ArrayXf disc = Eigen::ArrayXf::Constant(b.reward.size(), config_.gamma);
+  if (b.discount.size() == b.reward.size()) disc = b.discount.array();
+  Eigen::RowVectorXf y = (b.reward.array() + disc * (1.0f - b.terminal.array()) * soft).transpose();
   if (b.target_max.size() == y.size()) y = y.cwiseMin(b.target_max.transpose());
 
   const Matrix x = criticInput(b.input, b.action);

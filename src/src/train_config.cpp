@@ -12,7 +12,7 @@ namespace {
 const std::set<std::string> kTrainKeys{"env",       "agent",        "seed",          "steps",   "random_steps",
                                         "eval_every", "eval_episodes", "buffer_capacity", "updates_per_step",
                                         "threads",   "progress_seconds", "her",          "sac",
-                                        "goal_deltas", "absorbing_terminal"};
+                                        "goal_deltas", "absorbing_terminal", "n_step"};
 const std::set<std::string> kSacKeys{"hidden",   "gamma",      "actor_lr",    "critic_lr",   "alpha_lr", "tau",
                                       "batch_size", "init_alpha", "log_std_min", "log_std_max", "auto_alpha",
                                       "target_entropy_per_dim"};
@@ -109,7 +109,10 @@ TrainConfig parse(const YAML::Node& n) {
   float prob = 0.8f;
   std::string mode = "both", sampling = c.her.sampling();
   bool clip_final = c.her.clip_final, absorbing_terminal = c.her.absorbing_terminal;
+  int n_step = c.her.n_step;
   read(n, "absorbing_terminal", absorbing_terminal, "config");
+  read(n, "n_step", n_step, "config");
+  if (n_step < 1 || n_step > 1000) throw UsageError("n_step must be from 1 (one-step targets, the paper's) to 1000, got " + std::to_string(n_step));
   if (n["her"]) {
     read(n["her"], "clip_final", clip_final, "config.her");
     read(n["her"], "relabel_prob", prob, "config.her");
@@ -123,6 +126,8 @@ TrainConfig parse(const YAML::Node& n) {
   c.her.episode_first = sampling == "episodes";
   c.her.clip_final = clip_final;
   c.her.absorbing_terminal = absorbing_terminal;
+  c.her.n_step = n_step;
+  c.her.gamma = c.sac.gamma;
   return c;
 }
 
@@ -165,6 +170,7 @@ TrainConfig TrainConfig::fromYaml(const YAML::Node& node) {
   // run folders written before these keys existed used what they now select explicitly
   if (!copy["goal_deltas"]) copy["goal_deltas"] = true;
   if (!copy["absorbing_terminal"]) copy["absorbing_terminal"] = false;
+  if (!copy["n_step"]) copy["n_step"] = 1;
   if (!copy["her"]["sampling"]) copy["her"]["sampling"] = "transitions";
   TrainConfig c = parse(copy);
   c.env_config = env_config;
@@ -190,6 +196,7 @@ YAML::Node TrainConfig::toYaml() const {
   n["her"]["clip_final"] = her.clip_final;
   n["goal_deltas"] = goal_deltas;
   n["absorbing_terminal"] = her.absorbing_terminal;
+  n["n_step"] = her.n_step;
   n["sac"]["hidden"] = sac.hidden;
   n["sac"]["gamma"] = sac.gamma;
   n["sac"]["actor_lr"] = sac.actor_lr;

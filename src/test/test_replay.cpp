@@ -119,6 +119,55 @@ TEST(TwoGoalHer, RecomputesRewardTerminalAndNextBgWithOneBatchedPlannerCall) {
   }
 }
 
+TEST(TwoGoalHer, NStepTargetsSumTheRelabelledRewardsWithTheGoalSwitchesInside) {
+  Fixture f;
+  for (const int n : {1, 4}) {
+    HerConfig her = HerConfig::parse("both", 0.8f);
+    her.n_step = n;
+    her.gamma = 0.9f;
+    EpisodeBuffer buf(1000, f.env, f.counting, AgentSpec::parse("gcp2"), her);
+    buf.add(f.drive("gcp2", 20));
+    const Episode& ep = buf.episode(0);
+    InputBuilder inputs(f.env, true);
+    Rng rng(21);
+    SampledGoals g;
+    const SacBatch b = buf.sample(400, inputs, rng, &g);
+    EXPECT_EQ(b.discount.size(), n == 1 ? 0 : 400);
+    int full = 0, inner_switches = 0;
+    for (int i = 0; i < 400; ++i) {
+      // the definition, step by step: reward of bg_k, bg switched by eq. 5 on reaching it, stop at T(fg) or the end
+      Vector bgk = g.bg.col(i);
+      float ret = 0.f, disc = 1.f;
+      int k = g.step[i];
+      bool term = false;
+      for (int m = 1;; ++m, ++k) {
+        const bool hit = f.env.reached(ep.path(k), bgk);
+        ret += disc * (hit ? 1.f : 0.f);
+        disc *= 0.9f;
+        term = f.env.reached(ep.path(k), g.fg.col(i));
+        if (term || m == n || k + 1 == ep.length()) break;
+        if (hit) {
+          bgk = f.planner->plan(ep.ag.col(k + 1), g.fg.col(i)).goals.col(0);
+          ++inner_switches;
+        }
+      }
+      EXPECT_FLOAT_EQ(b.reward[i], ret) << i;
+      EXPECT_EQ(b.terminal[i], term ? 1.f : 0.f) << i;
+      EXPECT_EQ(g.next_step[i], k + 1) << i;
+      if (n > 1) {
+        EXPECT_FLOAT_EQ(b.discount[i], disc) << i;
+      }
+      full += g.next_step[i] - g.step[i] == n;
+      // the next input is that of the state the target bootstraps from
+      EXPECT_LT((b.next_input.block(0, i, 4, 1) - inputs.build(ep.obs.col(k + 1), ep.ag.col(k + 1), g.next_bg.col(i), g.fg.col(i)).head(4)).norm(), 1e-6);
+    }
+    EXPECT_GT(full, 100) << n;
+    if (n > 1) {
+      EXPECT_GT(inner_switches, 5);  // windows that pass a goal and go on towards the next
+    }
+  }
+}
+
 TEST(TwoGoalHer, AblationsRelabelOnlyWhatTheyName) {
   Fixture f;
   for (const char* mode : {"bg_only", "fg_only", "none"}) {

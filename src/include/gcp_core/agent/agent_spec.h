@@ -37,6 +37,12 @@ struct HerConfig {
   /// through Q(s) <- gamma Q(s) and pulled up by the free states next to it. Not in the paper, whose Dubins
   /// Hallway is terminal only at the goal (the environment's episode still is). Config key `absorbing_terminal`.
   bool absorbing_terminal = false;
+  /// Returns over up to n_step stored steps (1: the paper's one-step targets): the rewards r_t .. r_{t+m-1} of the
+  /// relabelled goals, with eq. 5's goal switches inside the window, discounted, then gamma^m V(s_{t+m}). The
+  /// window stops at a learning terminal and at the episode's end. The steps were taken by an older policy
+  /// (the usual bias of off-policy n-step returns, as in Rainbow or D4PG). Config key `n_step`.
+  int n_step = 1;
+  float gamma = 0.99f;  ///< the discount of those sums: SAC's gamma (set from the run's sac.gamma)
   /// "both", "bg_only", "fg_only" or "none".
   static HerConfig parse(const std::string& mode, float prob);
   std::string mode() const;

@@ -47,6 +47,7 @@ class EpisodeWriter {
 struct SampledGoals {
   Matrix bg, fg, next_bg;  ///< goal_dim x B, as used in the target
   std::vector<int> episode, step;
+  std::vector<int> next_step;  ///< the state the target bootstraps from: step + 1, or further with n_step
   std::vector<bool> relabelled;
   int planner_queries = 0;  ///< transitions whose bg' was recomputed with the planner (bg reached, fg not)
   /// Of those, the ones whose bg' lies behind the agent (goalBehind(bg' - ag', ag' - ag)). A car that cannot turn

@@ -14,6 +14,7 @@ struct SacBatch {
   Vector terminal;    ///< 1 where the learning target does not bootstrap
   Matrix next_input;  ///< policy input at t + 1 (with the next conditioning goals)
   Vector target_max;  ///< largest return possible from each transition (the target is clipped to it); empty: none
+  Vector discount;    ///< factor of the bootstrapped value per sample (gamma^m of an m-step return); empty: gamma
 };
 
 /// Figures of one gradient update, for logs.
