@@ -35,6 +35,19 @@ AgentSpec AgentSpec::parse(const std::string& name) {
   throw UsageError("unknown agent '" + name + "'; expected sac_her, sac_her_seq, gcp_final or gcp<N> with N >= 2 (gcp2, gcp3, ...)");
 }
 
+bool AgentSpec::relabel(const Matrix& ag, int t, const HerConfig& her, Rng& rng, Vector& bg, Vector& fg) const {
+  if (!(her.relabel_bg || her.relabel_fg) || !rng.bernoulli(her.relabel_prob)) return false;
+  const long tmax = ag.cols() - 1;
+  if (!twoGoals()) {
+    bg = fg = ag.col(rng.uniformInt(t + 1, tmax));
+    return true;
+  }
+  const long t1 = rng.uniformInt(t + 1, tmax), t2 = rng.uniformInt(t + 1, tmax);
+  if (her.relabel_bg) bg = ag.col(std::min(t1, t2));
+  if (her.relabel_fg) fg = ag.col(std::max(t1, t2));
+  return true;
+}
+
 HerConfig HerConfig::parse(const std::string& mode, float prob) {
   HerConfig h;
   h.relabel_prob = prob;

@@ -115,19 +115,7 @@ SacBatch EpisodeBuffer::sample(int n, const InputBuilder& inputs, Rng& rng, Samp
     const Episode& ep = episodes_[e];
     const int tmax = ep.length();  // index of the last state
     Vector bg = ep.bg.col(t), fg = two ? Vector(ep.fg.col(t)) : bg;
-    bool relabel = false;
-    if (two) {
-      if ((her_.relabel_bg || her_.relabel_fg) && rng.bernoulli(her_.relabel_prob)) {
-        // achieved goals of two future states s_k, k in [t + 1, t_max]; the nearer one becomes bg
-        const long t1 = rng.uniformInt(t + 1, tmax), t2 = rng.uniformInt(t + 1, tmax);
-        if (her_.relabel_bg) bg = ep.ag.col(std::min(t1, t2));
-        if (her_.relabel_fg) fg = ep.ag.col(std::max(t1, t2));
-        relabel = true;
-      }
-    } else if ((her_.relabel_bg || her_.relabel_fg) && rng.bernoulli(her_.relabel_prob)) {
-      bg = fg = ep.ag.col(rng.uniformInt(t + 1, tmax));
-      relabel = true;
-    }
+    const bool relabel = spec_.relabel(ep.ag, t, her_, rng, bg, fg);
     // rewards of the (relabelled) goals from step t on: one step, or up to n_step with eq. 5's switches between
     Vector bgk = bg;  // eq. 5, "otherwise" branch; the goal-fixed GC-MDP always keeps it
     int k = t;

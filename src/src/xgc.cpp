@@ -84,9 +84,8 @@ bool GoalTracker::update(const Env& env, const StepResult& step) {
 }
 
 Vector GoalTracker::fg() const {
-  if (spec_.kind != AgentSpec::Kind::Gcp || spec_.n == 0) return env_goal_;
-  const Eigen::Index k = std::min<Eigen::Index>(spec_.n, plan_.cols()) - 1;
-  return plan_.col(k);
+  const Eigen::Index k = spec_.fgIndex(plan_.cols());
+  return k < 0 ? env_goal_ : Vector(plan_.col(k));
 }
 
 }  // namespace gcp::core

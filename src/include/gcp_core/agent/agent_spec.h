@@ -1,24 +1,11 @@
 #pragma once
+#include <algorithm>
 #include <string>
 
+#include "gcp_core/util/rng.h"
+#include "gcp_core/util/types.h"
+
 namespace gcp::core {
-
-/// Which agent: how it is conditioned while acting and which MDP its loss optimises.
-struct AgentSpec {
-  enum class Kind {
-    SacHer,     ///< conditioned on the environment's final goal; standard GC-MDP
-    SacHerSeq,  ///< myopic: conditioned on bg = plan[0]; standard GC-MDP with the goal fixed per transition
-    Gcp,        ///< GCP-N / GCP-final: conditioned on (bg, fg); xGC-MDP with two-goal HER
-  };
-  Kind kind = Kind::Gcp;
-  int n = 2;  ///< GCP-N's N; 0 for GCP-final
-  std::string name = "gcp2";
-
-  /// Two goals in the input (bg and fg) rather than one.
-  bool twoGoals() const { return kind == Kind::Gcp; }
-  /// Parse "sac_her", "sac_her_seq", "gcp_final", "gcp2", "gcp3", ...; throws UsageError listing the valid names.
-  static AgentSpec parse(const std::string& name);
-};
 
 /// Which goals two-goal HER relabels (the paper's ablations "w/o bg" and "w/o fg").
 struct HerConfig {
@@ -48,6 +35,31 @@ struct HerConfig {
   std::string mode() const;
   /// "transitions" or "episodes" (episode_first).
   std::string sampling() const { return episode_first ? "episodes" : "transitions"; }
+};
+
+/// Which agent, and its rules in one place: the goals it is conditioned on while acting (fgIndex), how HER
+/// relabels its transitions (relabel) and which MDP its loss optimises (twoGoals: the xGC-MDP).
+struct AgentSpec {
+  enum class Kind {
+    SacHer,     ///< conditioned on the environment's final goal; standard GC-MDP
+    SacHerSeq,  ///< myopic: conditioned on bg = plan[0]; standard GC-MDP with the goal fixed per transition
+    Gcp,        ///< GCP-N / GCP-final: conditioned on (bg, fg); xGC-MDP with two-goal HER
+  };
+  Kind kind = Kind::Gcp;
+  int n = 2;  ///< GCP-N's N; 0 for GCP-final
+  std::string name = "gcp2";
+
+  /// Two goals in the input (bg and fg) rather than one.
+  bool twoGoals() const { return kind == Kind::Gcp; }
+  /// The plan index of the second conditioning goal while acting on a plan of `plan_len` goals: min(N, len) - 1
+  /// for GCP-N; -1 (the environment's final goal) for GCP-final and the one-goal agents.
+  Eigen::Index fgIndex(Eigen::Index plan_len) const { return kind == Kind::Gcp && n > 0 ? std::min<Eigen::Index>(n, plan_len) - 1 : -1; }
+  /// HER for a transition at step t of an episode with achieved goals `ag` (goal_dim x (T + 1)): with probability
+  /// her.relabel_prob, GCP agents take the achieved goals of two future states s_k1, s_k2 (k uniform in [t + 1, T],
+  /// the nearer one bg), the others one (bg = fg). `bg` and `fg` are replaced where relabelled; true if so.
+  bool relabel(const Matrix& ag, int t, const HerConfig& her, Rng& rng, Vector& bg, Vector& fg) const;
+  /// Parse "sac_her", "sac_her_seq", "gcp_final", "gcp2", "gcp3", ...; throws UsageError listing the valid names.
+  static AgentSpec parse(const std::string& name);
 };
 
 }  // namespace gcp::core
