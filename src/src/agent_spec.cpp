@@ -7,6 +7,16 @@
 namespace gcp::core {
 
 AgentSpec AgentSpec::parse(const std::string& name) {
+  for (const char* suffix : {"_no_bg_her", "_no_fg_her"}) {
+    const std::string sfx = suffix;
+    if (name.size() <= sfx.size() || name.compare(name.size() - sfx.size(), sfx.size(), sfx) != 0) continue;
+    AgentSpec s = parse(name.substr(0, name.size() - sfx.size()));
+    if (!s.twoGoals()) throw UsageError("'" + name + "': the HER ablations " + sfx + " need a GCP agent (gcp_final, gcp2, ...)");
+    if (!s.her_bg || !s.her_fg) throw UsageError("'" + name + "': one HER ablation per agent (_no_bg_her or _no_fg_her)");
+    (sfx == "_no_bg_her" ? s.her_bg : s.her_fg) = false;
+    s.name = name;
+    return s;
+  }
   AgentSpec s;
   s.name = name;
   if (name == "sac_her") {
@@ -32,19 +42,21 @@ AgentSpec AgentSpec::parse(const std::string& name) {
       return s;
     }
   }
-  throw UsageError("unknown agent '" + name + "'; expected sac_her, sac_her_seq, gcp_final or gcp<N> with N >= 2 (gcp2, gcp3, ...)");
+  throw UsageError("unknown agent '" + name + "'; expected sac_her, sac_her_seq, gcp_final or gcp<N> with N >= 2 (gcp2, gcp3, ...), "
+                   "optionally with _no_bg_her or _no_fg_her (the paper's HER ablations)");
 }
 
 bool AgentSpec::relabel(const Matrix& ag, int t, const HerConfig& her, Rng& rng, Vector& bg, Vector& fg) const {
-  if (!(her.relabel_bg || her.relabel_fg) || !rng.bernoulli(her.relabel_prob)) return false;
+  const bool rbg = her.relabel_bg && her_bg, rfg = her.relabel_fg && her_fg;
+  if (!(rbg || rfg) || !rng.bernoulli(her.relabel_prob)) return false;
   const long tmax = ag.cols() - 1;
   if (!twoGoals()) {
     bg = fg = ag.col(rng.uniformInt(t + 1, tmax));
     return true;
   }
   const long t1 = rng.uniformInt(t + 1, tmax), t2 = rng.uniformInt(t + 1, tmax);
-  if (her.relabel_bg) bg = ag.col(std::min(t1, t2));
-  if (her.relabel_fg) fg = ag.col(std::max(t1, t2));
+  if (rbg) bg = ag.col(std::min(t1, t2));
+  if (rfg) fg = ag.col(std::max(t1, t2));
   return true;
 }
 

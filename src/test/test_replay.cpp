@@ -185,6 +185,23 @@ TEST(TwoGoalHer, AblationsRelabelOnlyWhatTheyName) {
   }
 }
 
+TEST(TwoGoalHer, AblationAgentsRelabelOnlyTheGoalTheirNameKeeps) {
+  Fixture f;
+  for (const char* agent : {"gcp2_no_bg_her", "gcp2_no_fg_her"}) {
+    SampledGoals g;
+    f.sampleDrive(agent, "both", 1.0f, 5, 128, &g);
+    const Episode& ep = f.buf->episode(0);
+    int bg_changed = 0, fg_changed = 0;
+    for (int i = 0; i < 128; ++i) {
+      bg_changed += (g.bg.col(i) - ep.bg.col(g.step[i])).norm() > 1e-6;
+      fg_changed += (g.fg.col(i) - ep.fg.col(g.step[i])).norm() > 1e-6;
+    }
+    const bool no_bg = std::string(agent) == "gcp2_no_bg_her";
+    EXPECT_EQ(bg_changed > 0, !no_bg) << agent;  // w/o bg: bg stays the stored one
+    EXPECT_EQ(fg_changed > 0, no_bg) << agent;   // w/o fg: fg stays the stored one
+  }
+}
+
 TEST(SingleGoalHer, MyopicAgentLearnsTheStandardGcMdp) {
   Fixture f;
   SampledGoals g;

@@ -75,7 +75,18 @@ TEST(AgentSpec, ParsesNamesAndRefusesOthers) {
   EXPECT_TRUE(AgentSpec::parse("gcp_final").twoGoals());
   EXPECT_FALSE(AgentSpec::parse("sac_her").twoGoals());
   EXPECT_EQ(AgentSpec::parse("sac_her_seq").kind, AgentSpec::Kind::SacHerSeq);
-  for (const char* bad : {"gcp", "gcp1", "gcp0", "gcp02", "gcpx", "sac", "GCP2", ""}) EXPECT_THROW(AgentSpec::parse(bad), UsageError) << bad;
+  for (const char* bad : {"gcp", "gcp1", "gcp0", "gcp02", "gcpx", "sac", "GCP2", "", "sac_her_no_bg_her", "gcp2_no_bg_her_no_fg_her",
+                          "_no_fg_her", "gcp2_no_bg"})
+    EXPECT_THROW(AgentSpec::parse(bad), UsageError) << bad;
+  // the paper's HER ablations (sec. 5.2) under its names: "w/o bg" relabels only fg, "w/o fg" only bg
+  for (const char* name : {"gcp2_no_bg_her", "gcp_final_no_bg_her", "gcp2_no_fg_her", "gcp_final_no_fg_her"}) {
+    const AgentSpec s = AgentSpec::parse(name);
+    const bool no_bg = std::string(name).find("no_bg") != std::string::npos;
+    EXPECT_EQ(s.name, name);
+    EXPECT_EQ(s.n, std::string(name).rfind("gcp2", 0) == 0 ? 2 : 0) << name;
+    EXPECT_EQ(s.her_bg, !no_bg) << name;
+    EXPECT_EQ(s.her_fg, no_bg) << name;
+  }
   try {
     AgentSpec::parse("ppo");
   } catch (const UsageError& e) {

@@ -47,6 +47,8 @@ struct AgentSpec {
   };
   Kind kind = Kind::Gcp;
   int n = 2;  ///< GCP-N's N; 0 for GCP-final
+  /// The paper's HER ablations (sec. 5.2): "_no_bg_her" (w/o bg) relabels only fg, "_no_fg_her" (w/o fg) only bg.
+  bool her_bg = true, her_fg = true;
   std::string name = "gcp2";
 
   /// Two goals in the input (bg and fg) rather than one.
@@ -58,7 +60,8 @@ struct AgentSpec {
   /// her.relabel_prob, GCP agents take the achieved goals of two future states s_k1, s_k2 (k uniform in [t + 1, T],
   /// the nearer one bg), the others one (bg = fg). `bg` and `fg` are replaced where relabelled; true if so.
   bool relabel(const Matrix& ag, int t, const HerConfig& her, Rng& rng, Vector& bg, Vector& fg) const;
-  /// Parse "sac_her", "sac_her_seq", "gcp_final", "gcp2", "gcp3", ...; throws UsageError listing the valid names.
+  /// Parse "sac_her", "sac_her_seq", "gcp_final", "gcp2", "gcp3", ..., a GCP name with "_no_bg_her" or "_no_fg_her"
+  /// (gcp2_no_bg_her: the paper's GCP-2 w/o bg); throws UsageError listing the valid names.
   static AgentSpec parse(const std::string& name);
 };
 
