@@ -11,7 +11,7 @@ int main(int argc, char** argv) {
   return agent::runTool("gcp_train", [&] {
     const agent::Args args(argc, argv,
                            {{"env", "environment name (default dubins_hallway)"},
-                            {"agent", "sac_her | sac_her_seq | gcp_final | gcp<N> (default gcp2)"},
+                            {"agent", "sac_her | sac_her_seq | gcp_final | gcp<N> (default gcp2); GCP agents + _no_bg_her or _no_fg_her: the paper's HER ablations"},
                             {"seed", "random seed (default 0)"},
                             {"steps", "environment steps (default: the environment's train.steps)"},
                             {"out", "run folder to write (required)"},

@@ -12,7 +12,7 @@ namespace gcp::core {
 /// Everything one training run depends on; written out fully resolved as config.yaml.
 struct TrainConfig {
   std::string env = "dubins_hallway";  ///< environment name (a YAML under config/envs)
-  std::string agent = "gcp2";          ///< sac_her, sac_her_seq, gcp_final, gcp<N>
+  std::string agent = "gcp2";          ///< sac_her, sac_her_seq, gcp_final, gcp<N>, and GCP names + _no_bg_her / _no_fg_her
   std::uint64_t seed = 0;
   long steps = 100000;           ///< environment steps
   long random_steps = 5000;      ///< uniform random actions first; gradient updates start after them
