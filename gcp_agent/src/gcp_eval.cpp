@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "cli.h"
+#include "gcp_core/env/registry.h"
 #include "gcp_core/train/evaluator.h"
 #include "gcp_core/train/run_folder.h"
 #include "gcp_core/util/run_rngs.h"
@@ -29,7 +30,7 @@ int main(int argc, char** argv) {
                             {"checkpoint", "latest (RUN/checkpoint.bin, the default), best (RUN/best.bin: highest evaluation success) or a file"},
                             {"out", "folder for per-case results and trajectories (default RUN/eval_<cases>)"},
                             {"episodes", "episodes per case (default the run's eval_episodes; 1 with --deterministic where the environment is deterministic)"},
-                            {"planner", "graph | line | ompl: plan with this instead of the run's planner"}},
+                            {"planner", core::plannerNames() + ": plan with this instead of the run's planner"}},
                            "usage: gcp_eval --run DIR [--checkpoint best] [--deterministic] [--cases FILE.csv] [--planner TYPE] [--out DIR]\n"
                            "The policy samples its actions (SAC's stochastic policy, the paper's evaluation) unless --deterministic.",
                            {{"deterministic", "act with tanh of the policy's mean instead of sampling"}});

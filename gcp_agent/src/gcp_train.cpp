@@ -21,7 +21,7 @@ int main(int argc, char** argv) {
                             {"random-steps", "uniform random actions first (default 5000)"},
                             {"eval-every", "evaluation period in steps (default 5000)"},
                             {"transitions", "true: also write transitions.csv, every stored step (default false)"},
-                            {"planner", "graph | line | ompl (default: the environment's planner.type)"}},
+                            {"planner", core::plannerNames() + " (default: the environment's planner.type)"}},
                            "usage: gcp_train --out DIR [--env NAME] [--agent NAME] [--seed N] [--steps N] [...]");
     if (args.help()) {
       std::cout << args.usage();

@@ -2,6 +2,9 @@
 // and config.yaml round-trips.
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <set>
+
 #include "gcp_core/env/registry.h"
 #include "gcp_core/train/train_config.h"
 
@@ -101,4 +104,37 @@ TEST(TrainConfig, ReplaySamplingAndGoalOffsetsRoundTripAndOldRunFoldersKeepWhatT
   EXPECT_FALSE(legacy.her.absorbing_terminal);
   EXPECT_NE(messageOf([] { TrainConfig::resolve("dubins_hallway", "gcp2", YAML::Load("{her: {sampling: steps}}")); }).find("her.sampling must be"),
             std::string::npos);
+}
+
+TEST(Registry, TablesBuildEveryShippedEnvironmentAndTheLaunchDocsNameEveryPlanner) {
+  std::set<std::string> env_types;
+  for (const auto& e : envTypes()) {
+    EXPECT_FALSE(e.doc.empty()) << e.name;
+    env_types.insert(e.name);
+  }
+  for (const auto& name : environmentNames()) {
+    const YAML::Node c = loadEnvConfig(name);
+    const std::string type = c["type"] ? c["type"].as<std::string>() : name;
+    EXPECT_TRUE(env_types.count(type)) << name << " names type " << type << ", which is not in envTypes()";
+  }
+  EXPECT_EQ(plannerNames(), "graph | line | ompl");
+  // train.launch and execute.launch document ~planner_type with the table's names, in its order
+  std::string names;
+  for (std::size_t i = 0; i < plannerTypes().size(); ++i)
+    names += (i == 0 ? "" : i + 1 == plannerTypes().size() ? " or " : ", ") + plannerTypes()[i].name;
+  for (const char* launch : {"train.launch", "execute.launch"}) {
+    std::ifstream in(std::string(GCP_TEST_SOURCE_DIR) + "/../../launch/" + launch);
+    ASSERT_TRUE(in) << launch;
+    std::string line, doc;
+    while (std::getline(in, line))
+      if (line.find("arg name=\"planner_type\"") != std::string::npos) doc = line;
+    EXPECT_NE(doc.find("yaml: the environment YAML's planner; " + names + ": that planner instead"), std::string::npos) << launch << ": " << doc;
+  }
+  const YAML::Node dubins = loadEnvConfig("dubins_hallway");
+  const auto env = makeEnv(dubins);
+  for (const auto& p : plannerTypes()) {
+    YAML::Node c = YAML::Clone(dubins);
+    selectPlanner(c, p.name);
+    EXPECT_EQ(makePlanner(c, *env)->goalDim(), 2) << p.name;
+  }
 }

@@ -1,6 +1,7 @@
 #pragma once
 #include <yaml-cpp/yaml.h>
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -16,6 +17,22 @@ std::string configDir();
 std::vector<std::string> environmentNames();
 /// The environment YAML for a name; throws UsageError listing the known names.
 YAML::Node loadEnvConfig(const std::string& name);
+/// An environment class an environment YAML can name as its `type` (default: its name).
+struct EnvType {
+  std::string name, doc;
+  std::function<std::unique_ptr<Env>(const YAML::Node& env_config)> make;
+};
+/// A planner an environment YAML can name as planner.type (and --planner / ~planner_type select).
+struct PlannerType {
+  std::string name, doc;
+  std::function<std::unique_ptr<Planner>(const YAML::Node& env_config, const Env& env)> make;
+};
+/// The tables every factory, help text and launch-file doc is made from (a new entry is one line here and its files).
+const std::vector<EnvType>& envTypes();
+const std::vector<PlannerType>& plannerTypes();
+/// The planner names joined by `sep`, e.g. "graph | line | ompl".
+std::string plannerNames(const std::string& sep = " | ");
+
 /// Build the environment described by an environment YAML.
 std::unique_ptr<Env> makeEnv(const YAML::Node& env_config);
 /// Build the planner named by the YAML's planner.type for that environment: graph (the expert waypoint
