@@ -16,28 +16,29 @@ catkin_package(
 )
 
 add_library(gcp_core
-  src/agent_spec.cpp
-  src/directed_grid.cpp
-  src/dubins_hallway.cpp
-  src/episode_buffer.cpp
-  src/evaluator.cpp
-  src/gc_cartpole.cpp
-  src/gc_humanoid.cpp
-  src/graph_planner.cpp
-  src/grid_map.cpp
-  src/line_planner.cpp
-  src/mlp.cpp
-  src/mujoco_sim.cpp
-  src/ompl_planner.cpp
-  src/policy.cpp
-  src/registry.cpp
-  src/run_folder.cpp
-  src/sac.cpp
-  src/snake_maze.cpp
-  src/train_config.cpp
-  src/trainer.cpp
-  src/xgc.cpp
-  src/yaml_util.cpp
+  src/agent/agent_spec.cpp
+  src/agent/goal_tracker.cpp
+  src/agent/policy.cpp
+  src/agent/xgc.cpp
+  src/env/dubins_hallway.cpp
+  src/env/gc_cartpole.cpp
+  src/env/gc_humanoid.cpp
+  src/env/grid_map.cpp
+  src/env/mujoco_sim.cpp
+  src/env/registry.cpp
+  src/env/snake_maze.cpp
+  src/nn/mlp.cpp
+  src/planner/graph_planner.cpp
+  src/planner/line_planner.cpp
+  src/planner/ompl_planner.cpp
+  src/replay/episode_buffer.cpp
+  src/sac/sac.cpp
+  src/tabular/directed_grid.cpp
+  src/train/evaluator.cpp
+  src/train/run_folder.cpp
+  src/train/train_config.cpp
+  src/train/trainer.cpp
+  src/util/yaml_util.cpp
 )
 target_include_directories(gcp_core PUBLIC include)
 target_include_directories(gcp_core SYSTEM PUBLIC ${OMPL_INCLUDE_DIRS})

@@ -27,6 +27,7 @@
 #include "gcp_core/train/evaluator.h"
 #include "gcp_core/train/run_folder.h"
 #include "gcp_core/train/trainer.h"
+#include "gcp_core/util/allocator.h"
 #include "gcp_core/util/yaml_util.h"
 #include "ros_graph.h"
 
@@ -149,6 +150,7 @@ void runNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
 }  // namespace gcp::agent
 
 int main(int argc, char** argv) {
+  gcp::core::keepLargeAllocationsOnTheHeap();
   ros::init(argc, argv, "agent_node");
   ros::NodeHandle nh, pnh("~");
   ros::AsyncSpinner spinner(2);

@@ -10,6 +10,7 @@
 #include "cli.h"
 #include "gcp_core/env/registry.h"
 #include "gcp_core/train/trainer.h"
+#include "gcp_core/util/allocator.h"
 
 namespace {
 using namespace gcp;
@@ -88,6 +89,7 @@ double trainStepsPerSecond(const std::string& env, const std::string& agent, lon
 }  // namespace
 
 int main(int argc, char** argv) {
+  gcp::core::keepLargeAllocationsOnTheHeap();
   return agent::runTool("gcp_bench", [&] {
     const agent::Args args(argc, argv,
                            {{"updates", "timed SAC updates per row (default 300)"},

@@ -9,6 +9,7 @@
 #include "gcp_core/env/registry.h"
 #include "gcp_core/train/evaluator.h"
 #include "gcp_core/train/run_folder.h"
+#include "gcp_core/util/allocator.h"
 #include "gcp_core/util/run_rngs.h"
 
 namespace {
@@ -22,6 +23,7 @@ std::string vec(const Eigen::Ref<const core::Vector>& v) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  gcp::core::keepLargeAllocationsOnTheHeap();
   return agent::runTool("gcp_eval", [&] {
     namespace fs = std::filesystem;
     const agent::Args args(argc, argv,

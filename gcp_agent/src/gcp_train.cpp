@@ -4,9 +4,11 @@
 #include "cli.h"
 #include "gcp_core/env/registry.h"
 #include "gcp_core/train/trainer.h"
+#include "gcp_core/util/allocator.h"
 #include "gcp_core/util/yaml_util.h"
 
 int main(int argc, char** argv) {
+  gcp::core::keepLargeAllocationsOnTheHeap();
   using namespace gcp;
   return agent::runTool("gcp_train", [&] {
     const agent::Args args(argc, argv,

@@ -1,7 +1,5 @@
 #include "gcp_core/sac/sac.h"
 
-#include <malloc.h>
-
 #include <cmath>
 #include <istream>
 #include <ostream>
@@ -19,10 +17,6 @@ Sac::Sac(int input_dim, int action_dim, const SacConfig& config, Rng& rng)
       actor_(input_dim, config.hidden, 2 * action_dim, rng),
       log_alpha_(std::log(config.init_alpha)),
       target_entropy_(config.target_entropy_per_dim * static_cast<float>(action_dim)) {
-  // The update allocates batch-sized temporaries; above glibc's mmap threshold each would be a fresh
-  // mapping, page-faulted in and unmapped again on every update. Keep them on the heap.
-  mallopt(M_MMAP_THRESHOLD, 256 << 20);
-  mallopt(M_TRIM_THRESHOLD, 512 << 20);
   for (int i = 0; i < 2; ++i) {
     critics_[i] = Mlp(input_dim + action_dim, config.hidden, 1, rng);
     targets_[i] = critics_[i];
