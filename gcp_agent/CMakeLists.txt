@@ -15,9 +15,13 @@ foreach(tool gcp_train gcp_eval gcp_bench gcp_probe)
   install(TARGETS ${tool} RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 endforeach()
 
-# the ROS node (the tools above need no ROS)
+# the ROS adapters of the core interfaces (sim_node as a StepSource, planner_node as a Planner, the reporter),
+# compiled once; the node is parameters, build, spin (the tools above need no ROS)
+add_library(gcp_ros_adapters src/ros/ros_planner.cpp src/ros/ros_sim.cpp src/ros/reporter.cpp)
+gcp_link(gcp_ros_adapters)
+target_include_directories(gcp_ros_adapters PUBLIC src/ros)
 gcp_add_node(agent_node nodes/agent_node.cpp)
-target_include_directories(agent_node PRIVATE src)  # ros_graph.h: the ROS adapters of the core interfaces
+target_link_libraries(agent_node gcp_ros_adapters)
 
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(gcp_agent_cli_tests test/test_cli.cpp)

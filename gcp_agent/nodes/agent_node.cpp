@@ -29,7 +29,9 @@
 #include "gcp_core/train/trainer.h"
 #include "gcp_core/util/allocator.h"
 #include "gcp_core/util/yaml_util.h"
-#include "ros_graph.h"
+#include "reporter.h"
+#include "ros_planner.h"
+#include "ros_sim.h"
 
 namespace gcp::agent {
 

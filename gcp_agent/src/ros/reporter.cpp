@@ -1,0 +1,75 @@
+#include "reporter.h"
+
+#include <gcp_msgs/GoalSwitch.h>
+#include <gcp_msgs/TrainingStatus.h>
+
+#include <stdexcept>
+
+#include "msg_util.h"
+
+namespace gcp::agent {
+
+Reporter::Reporter(ros::NodeHandle& nh, const RosSim& sim, const core::Sac& sac) : sim_(sim), sac_(sac) {
+  switch_pub_ = nh.advertise<gcp_msgs::GoalSwitch>("goal_switch", 100);
+  status_pub_ = nh.advertise<gcp_msgs::TrainingStatus>("status", 1, true);
+}
+
+void Reporter::waitForListeners(int listeners, double seconds) {
+  const ros::WallTime give_up = ros::WallTime::now() + ros::WallDuration(seconds);
+  while (ros::ok() && static_cast<int>(switch_pub_.getNumSubscribers()) < listeners) {
+    if (ros::WallTime::now() > give_up)
+      throw std::runtime_error(std::to_string(switch_pub_.getNumSubscribers()) + " of " + std::to_string(listeners) +
+                               " listeners subscribed to goal_switch within " + std::to_string(static_cast<int>(seconds)) + " s");
+    ros::WallDuration(0.05).sleep();
+  }
+  if (listeners > 0) ros::WallDuration(1.0).sleep();  // their subscriptions to state and action settle too
+}
+
+void Reporter::onSwitch(const core::GoalSwitch& sw) {
+  const gcp_msgs::State& s = sim_.last();
+  gcp_msgs::GoalSwitch m;
+  m.header.stamp = s.header.stamp;
+  m.header.frame_id = s.header.frame_id;
+  m.episode = s.episode;
+  m.step = s.step;
+  m.previous_bg = floats(sw.previous_bg);
+  m.new_bg = floats(sw.new_bg);
+  m.fg = floats(sw.fg);
+  m.plan_left = static_cast<std::uint32_t>(sw.plan_left);
+  m.reason = "reached";
+  switch_pub_.publish(m);
+  ++switches_;
+}
+
+void Reporter::onStep(const core::TrainProgress& p) {
+  progress_ = p;
+  const ros::WallTime now = ros::WallTime::now();
+  if ((now - last_status_).toSec() >= 1.0) {
+    last_status_ = now;
+    publish();
+  }
+}
+
+void Reporter::publish(bool done) {
+  gcp_msgs::TrainingStatus st;
+  st.header.stamp = ros::Time::now();
+  st.steps = static_cast<std::uint64_t>(progress_.step);
+  st.steps_per_second = static_cast<float>(progress_.steps_per_second);
+  st.success_rate = static_cast<float>(progress_.success_rate);
+  st.critic_loss = progress_.last_update.critic_loss;
+  st.actor_loss = progress_.last_update.actor_loss;
+  st.temperature = sac_.alpha();
+  st.goal_switches = switches_;
+  st.done = done;
+  status_pub_.publish(st);
+}
+
+int RosLogBuf::sync() {
+  std::string s = str();
+  while (!s.empty() && s.back() == '\n') s.pop_back();
+  if (!s.empty()) ROS_INFO("%s", s.c_str());
+  str("");
+  return 0;
+}
+
+}  // namespace gcp::agent

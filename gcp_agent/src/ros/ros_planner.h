@@ -1,0 +1,22 @@
+// planner_node as a core Planner: agent_node's plans come from its services plan_path and next_goals.
+#pragma once
+#include <ros/ros.h>
+
+#include "gcp_core/planner/planner.h"
+
+namespace gcp::agent {
+
+/// A core Planner whose answers come from planner_node's services.
+class RosPlanner : public core::Planner {
+ public:
+  RosPlanner(ros::NodeHandle& nh, int goal_dim);
+  int goalDim() const override { return goal_dim_; }
+  core::PlanResult plan(const Eigen::Ref<const core::Vector>& from, const Eigen::Ref<const core::Vector>& goal) const override;
+  core::Matrix firstGoals(const core::Matrix& from, const core::Matrix& final_goals) const override;
+
+ private:
+  int goal_dim_;
+  mutable ros::ServiceClient plan_, next_;
+};
+
+}  // namespace gcp::agent

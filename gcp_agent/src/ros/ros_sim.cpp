@@ -1,0 +1,95 @@
+#include "ros_sim.h"
+
+#include <gcp_msgs/Action.h>
+
+#include <chrono>
+#include <stdexcept>
+
+#include "msg_util.h"
+
+namespace gcp::agent {
+
+RosSim::RosSim(ros::NodeHandle& nh, const core::Env& rules) : rules_(rules) {
+  action_pub_ = nh.advertise<gcp_msgs::Action>("action", 10);
+  state_sub_ = nh.subscribe("state", 100, &RosSim::onState, this, ros::TransportHints().tcpNoDelay());
+  reset_ = nh.serviceClient<gcp_msgs::Reset>("reset", true);
+}
+
+void RosSim::connect(double seconds) {
+  const ros::WallTime give_up = ros::WallTime::now() + ros::WallDuration(seconds);
+  while (ros::ok() && (!reset_.exists() || action_pub_.getNumSubscribers() == 0 || state_sub_.getNumPublishers() == 0)) {
+    if (ros::WallTime::now() > give_up)
+      throw std::runtime_error("sim_node not connected within " + std::to_string(static_cast<int>(seconds)) +
+                               " s (reset service, state and action topics): is it running, in lockstep mode?");
+    ros::WallDuration(0.05).sleep();
+  }
+}
+
+core::EpisodeStart RosSim::reset() { return start(gcp_msgs::Reset::Request()); }
+
+core::EpisodeStart RosSim::resetTo(const core::EvalCase& c) {
+  gcp_msgs::Reset::Request req;
+  req.start = floats(c.start);
+  req.goal = floats(c.goal);
+  return start(req);
+}
+
+void RosSim::begin(const core::Vector& action) {
+  gcp_msgs::Action msg;
+  msg.episode = last_.episode;
+  msg.step = last_.step;
+  msg.values = floats(action);
+  action_pub_.publish(msg);
+}
+
+core::StepResult RosSim::finish() {
+  last_ = next(last_.episode, last_.step + 1);
+  core::StepResult r;
+  r.obs = vec(last_.observation);
+  const Eigen::Index gd = rules_.goalDim();
+  if (last_.achieved_path.empty() || last_.achieved_path.size() % gd != 0)
+    throw std::runtime_error("state " + std::to_string(last_.step) + " has an achieved path of " + std::to_string(last_.achieved_path.size()) +
+                             " values; expected a multiple of the goal size " + std::to_string(gd));
+  r.achieved_path = Eigen::Map<const core::Matrix>(last_.achieved_path.data(), gd, static_cast<Eigen::Index>(last_.achieved_path.size()) / gd);
+  r.terminal = last_.terminal;
+  r.truncated = last_.truncated;
+  r.absorbing = last_.absorbing;
+  r.reward = last_.reward;
+  return r;
+}
+
+core::EpisodeStart RosSim::start(gcp_msgs::Reset::Request req) {
+  gcp_msgs::Reset srv;
+  srv.request = std::move(req);
+  if (!reset_.call(srv)) throw std::runtime_error("sim_node's reset service call failed (is sim_node running?)");
+  if (!srv.response.success) throw core::UsageError("sim_node refused the reset: " + srv.response.message);
+  last_ = srv.response.state;
+  if (static_cast<int>(last_.observation.size()) != rules_.obsDim() || static_cast<int>(last_.achieved_goal.size()) != rules_.goalDim())
+    throw core::UsageError("sim_node's states have " + std::to_string(last_.observation.size()) + "-D observations and " +
+                           std::to_string(last_.achieved_goal.size()) + "-D goals; " + rules_.name() + " has " +
+                           std::to_string(rules_.obsDim()) + " and " + std::to_string(rules_.goalDim()) +
+                           ": give sim_node and agent_node the same ~env");
+  return {vec(last_.observation), vec(last_.achieved_goal), vec(last_.env_goal)};
+}
+
+void RosSim::onState(const gcp_msgs::State& s) {
+  std::lock_guard<std::mutex> l(m_);
+  states_.push_back(s);
+  cv_.notify_all();
+}
+
+gcp_msgs::State RosSim::next(std::uint32_t episode, std::uint32_t step) {
+  std::unique_lock<std::mutex> l(m_);
+  for (;;) {
+    while (!states_.empty()) {
+      gcp_msgs::State s = std::move(states_.front());
+      states_.pop_front();
+      if (s.episode == episode && s.step == step) return s;
+    }
+    if (!cv_.wait_for(l, std::chrono::seconds(10), [&] { return !states_.empty() || !ros::ok(); }) || !ros::ok())
+      throw std::runtime_error("no state for episode " + std::to_string(episode) + " step " + std::to_string(step) +
+                               " within 10 s (is sim_node running in lockstep mode?)");
+  }
+}
+
+}  // namespace gcp::agent

@@ -1,0 +1,48 @@
+// sim_node as a core StepSource: reset over its service, actions and states over its topics, in lock-step.
+#pragma once
+#include <gcp_msgs/Reset.h>
+#include <gcp_msgs/State.h>
+#include <ros/ros.h>
+
+#include <condition_variable>
+#include <deque>
+#include <mutex>
+
+#include "gcp_core/env/env.h"
+#include "gcp_core/train/step_source.h"
+
+namespace gcp::agent {
+
+/// sim_node as a core StepSource: reset over the service, actions and states over the topics (lock-step).
+class RosSim : public core::StepSource {
+ public:
+  /// `rules`: the same environment as sim_node's, for the sizes its states must have.
+  RosSim(ros::NodeHandle& nh, const core::Env& rules);
+  /// Wait until sim_node serves reset and both topics are connected; throws after `seconds`.
+  void connect(double seconds);
+
+  core::EpisodeStart reset() override;
+  core::EpisodeStart resetTo(const core::EvalCase& c) override;
+  void begin(const core::Vector& action) override;
+  core::StepResult finish() override;
+
+  /// The latest state received (what a goal switch is stamped with).
+  const gcp_msgs::State& last() const { return last_; }
+
+ private:
+  core::EpisodeStart start(gcp_msgs::Reset::Request req);
+  void onState(const gcp_msgs::State& s);
+  /// Wait for the state (episode, step), dropping older ones (the reset state also comes on the topic).
+  gcp_msgs::State next(std::uint32_t episode, std::uint32_t step);
+
+  const core::Env& rules_;
+  ros::Publisher action_pub_;
+  ros::Subscriber state_sub_;
+  ros::ServiceClient reset_;
+  gcp_msgs::State last_;
+  std::mutex m_;
+  std::condition_variable cv_;
+  std::deque<gcp_msgs::State> states_;
+};
+
+}  // namespace gcp::agent
