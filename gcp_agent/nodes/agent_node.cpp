@@ -9,8 +9,9 @@
 //  train (writes the run folder gcp_train writes):
 //   ~out (string, required)      run folder
 //   ~env (string, dubins_hallway), ~agent (string, gcp2), ~seed (int, 0): as gcp_train; sim_node's ~seed must match
-//   ~steps, ~random_steps, ~eval_every, ~threads (int): override the environment YAML's defaults
-//   ~her (string)                both | bg_only | fg_only | none (gcp_train --her)
+//   ~steps, ~random_steps, ~sac/gamma, ~her/mode, ...: every hyper-parameter of config.yaml (core::trainParams()),
+//                                nested maps as rosparam namespaces; <rosparam command="load"> of such a map works
+//   ~her (string)                both | bg_only | fg_only | none (the older name of ~her/mode)
 //   ~config (string)             YAML file of overrides, keys as in config.yaml (gcp_train --config)
 //   ~transitions (bool, false)   also write transitions.csv (every stored step)
 //  execute:
@@ -35,19 +36,43 @@
 
 namespace gcp::agent {
 
-/// The overrides gcp_train takes on its command line, from private parameters.
+/// A rosparam value as YAML (ints, doubles, booleans, strings and lists of them).
+YAML::Node toYaml(const XmlRpc::XmlRpcValue& v, const std::string& name) {
+  switch (v.getType()) {
+    case XmlRpc::XmlRpcValue::TypeInt: return YAML::Node(static_cast<int>(const_cast<XmlRpc::XmlRpcValue&>(v)));
+    case XmlRpc::XmlRpcValue::TypeDouble: return YAML::Node(static_cast<double>(const_cast<XmlRpc::XmlRpcValue&>(v)));
+    case XmlRpc::XmlRpcValue::TypeBoolean: return YAML::Node(static_cast<bool>(const_cast<XmlRpc::XmlRpcValue&>(v)));
+    case XmlRpc::XmlRpcValue::TypeString: return YAML::Node(static_cast<std::string>(const_cast<XmlRpc::XmlRpcValue&>(v)));
+    case XmlRpc::XmlRpcValue::TypeArray: {
+      YAML::Node seq(YAML::NodeType::Sequence);
+      for (int i = 0; i < v.size(); ++i) seq.push_back(toYaml(const_cast<XmlRpc::XmlRpcValue&>(v)[i], name));
+      return seq;
+    }
+    default: throw core::UsageError("~" + name + " must be a number, a boolean, a string or a list of them");
+  }
+}
+
+/// The overrides gcp_train takes on its command line, from private parameters: ~config (a YAML file), then one
+/// rosparam per hyper-parameter of core::trainParams() (~steps, ~sac/gamma, ~her/mode: what <rosparam
+/// command="load"> of a config.yaml-shaped map gives), each checked as config.yaml's key is.
 YAML::Node overridesFromParams(ros::NodeHandle& pnh) {
   std::string file;
   YAML::Node over = pnh.getParam("config", file) ? core::loadYamlFile(file) : YAML::Node(YAML::NodeType::Map);
   if (!over.IsMap()) throw core::UsageError("~config file " + file + " must hold a YAML map");
-  for (const char* key : {"seed", "steps", "random_steps", "eval_every", "threads"}) {
-    int v = 0;
-    if (!pnh.getParam(key, v)) continue;
-    if (v < 0) throw core::UsageError(std::string("~") + key + " must be >= 0, got " + std::to_string(v));
-    over[key] = v;
-  }
   std::string her;
-  if (pnh.getParam("her", her)) over["her"]["mode"] = her;
+  if (pnh.getParam("her", her)) over["her"]["mode"] = her;  // the older name of ~her/mode
+  for (const auto& p : core::trainParams()) {
+    XmlRpc::XmlRpcValue v;
+    if (p.key == "env" || p.key == "agent" || !pnh.getParam(p.rosparam(), v)) continue;
+    const YAML::Node value = toYaml(v, p.rosparam());
+    core::TrainConfig scratch;
+    try {
+      p.read(scratch, value);
+    } catch (const core::UsageError& e) {
+      throw core::UsageError("~" + p.rosparam() + ": " + e.what());
+    }
+    core::setAt(over, p.key, value);
+  }
   return over;
 }
 

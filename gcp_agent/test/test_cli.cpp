@@ -62,7 +62,8 @@ TEST_F(Tools, TrainRefusesUnknownNamesWithExitCode2) {
   for (const auto& [args, msg] : std::vector<std::pair<std::string, std::string>>{
            {"--env maze --out /tmp/x", "unknown environment 'maze'"},
            {"--agent dqn --out /tmp/x", "unknown agent 'dqn'"},
-           {"--out /tmp/x --seed abc", "--seed expects an integer"},
+           {"--out /tmp/x --seed abc", "--seed abc: config.seed has the wrong type: expected an integer >= 0, got 'abc'"},
+           {"--out /tmp/x --sac-gamma 1.5", "--sac-gamma 1.5: sac.gamma must be in (0, 1)"},
            {"--bogus 1", "unknown flag --bogus"},
            {"--agent gcp2", "--out DIR is required"}}) {
     const Result r = run(std::string(GCP_TRAIN) + " " + args);

@@ -62,7 +62,7 @@ TEST(TrainConfig, RefusesBadInputWithAMessage) {
   EXPECT_EQ(messageOf([&] { TrainConfig::resolve("dubins_hallway", "gcp2", bad); }), "sac.gamma must be in (0, 1)");
   YAML::Node type;
   type["steps"] = "many";
-  EXPECT_EQ(messageOf([&] { TrainConfig::resolve("dubins_hallway", "gcp2", type); }), "config.steps has the wrong type");
+  EXPECT_EQ(messageOf([&] { TrainConfig::resolve("dubins_hallway", "gcp2", type); }), "config.steps has the wrong type: expected an integer, got 'many'");
   YAML::Node her;
   her["her"]["mode"] = "half";
   EXPECT_NE(messageOf([&] { TrainConfig::resolve("dubins_hallway", "gcp2", her); }).find("unknown her mode 'half'"), std::string::npos);

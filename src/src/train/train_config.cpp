@@ -1,5 +1,8 @@
 #include "gcp_core/train/train_config.h"
 
+#include <functional>
+#include <map>
+#include <optional>
 #include <set>
 
 #include "gcp_core/env/registry.h"
@@ -8,15 +11,6 @@
 
 namespace gcp::core {
 namespace {
-
-const std::set<std::string> kTrainKeys{"env",       "agent",        "seed",          "steps",   "random_steps",
-                                        "eval_every", "eval_episodes", "buffer_capacity", "updates_per_step",
-                                        "threads",   "progress_seconds", "her",          "sac",
-                                        "goal_deltas", "absorbing_terminal", "n_step"};
-const std::set<std::string> kSacKeys{"hidden",   "gamma",      "actor_lr",    "critic_lr",   "alpha_lr", "tau",
-                                      "batch_size", "init_alpha", "log_std_min", "log_std_max", "auto_alpha",
-                                      "target_entropy_per_dim"};
-const std::set<std::string> kHerKeys{"relabel_prob", "mode", "sampling", "clip_final"};
 
 void checkKeys(const YAML::Node& n, const std::set<std::string>& keys, const std::string& where) {
   if (!n) return;
@@ -56,82 +50,176 @@ void mergeEnv(YAML::Node dst, const YAML::Node& src, const std::string& where) {
   }
 }
 
+/// A parameter stored in a TrainConfig field reached by `get`; `check` returns what is wrong with a value, or "".
+template <typename T, typename Get>
+TrainParam field(const std::string& key, const std::string& doc, Get get, std::function<std::string(const T&)> check = nullptr) {
+  TrainParam p;
+  p.key = key;
+  p.doc = doc;
+  p.read = [key, get, check](TrainConfig& c, const YAML::Node& v) {
+    const T x = as<T>(v, "config." + key);
+    if (check) {
+      const std::string why = check(x);
+      if (!why.empty()) throw UsageError(why);
+    }
+    get(c) = x;
+  };
+  p.write = [get](const TrainConfig& c) { return YAML::Node(get(const_cast<TrainConfig&>(c))); };  // get only reads here
+  return p;
+}
+
 template <typename T>
-void read(const YAML::Node& n, const char* key, T& v, const std::string& where) {
-  if (n[key]) v = as<T>(n[key], where + "." + key);
+std::function<std::string(const T&)> atLeast(T lo, const std::string& message) {
+  return [lo, message](const T& v) { return v < lo ? message : std::string(); };
+}
+
+/// The YAML node at a dotted key ("sac.gamma"), if the map has one.
+std::optional<YAML::Node> at(const YAML::Node& n, const std::string& key) {
+  const auto dot = key.find('.');
+  const YAML::Node sub = dot == std::string::npos ? n : n[key.substr(0, dot)];
+  if (!sub || !sub.IsMap()) return std::nullopt;
+  const YAML::Node v = sub[dot == std::string::npos ? key : key.substr(dot + 1)];
+  if (!v) return std::nullopt;
+  return v;
+}
+
+/// Unknown keys are errors: at the top level, and inside the sections (sac, her) that group parameters.
+void checkAgainstTable(const YAML::Node& n, const std::string& where) {
+  if (!n) return;
+  std::set<std::string> top, sections;
+  std::map<std::string, std::set<std::string>> inner;
+  for (const auto& p : trainParams()) {
+    const auto dot = p.key.find('.');
+    top.insert(p.key.substr(0, dot));
+    if (dot != std::string::npos) {
+      sections.insert(p.key.substr(0, dot));
+      inner[p.key.substr(0, dot)].insert(p.key.substr(dot + 1));
+    }
+  }
+  checkKeys(n, top, where);
+  for (const auto& sec : sections) checkKeys(n[sec], inner[sec], where + "." + sec);
 }
 
 TrainConfig parse(const YAML::Node& n) {
-  checkKeys(n, kTrainKeys, "config");
-  checkKeys(n["sac"], kSacKeys, "config.sac");
-  checkKeys(n["her"], kHerKeys, "config.her");
+  checkAgainstTable(n, "config");
   TrainConfig c;
-  read(n, "env", c.env, "config");
-  read(n, "agent", c.agent, "config");
-  AgentSpec::parse(c.agent);
-  read(n, "seed", c.seed, "config");
-  read(n, "steps", c.steps, "config");
-  read(n, "random_steps", c.random_steps, "config");
-  read(n, "eval_every", c.eval_every, "config");
-  read(n, "eval_episodes", c.eval_episodes, "config");
-  read(n, "buffer_capacity", c.buffer_capacity, "config");
-  read(n, "updates_per_step", c.updates_per_step, "config");
-  read(n, "threads", c.threads, "config");
-  read(n, "progress_seconds", c.progress_seconds, "config");
-  if (c.steps < 1) throw UsageError("steps must be >= 1");
-  if (c.random_steps < 0) throw UsageError("random_steps must be >= 0");
-  if (c.eval_every < 1) throw UsageError("eval_every must be >= 1");
-  if (c.eval_episodes < 1) throw UsageError("eval_episodes must be >= 1");
-  if (c.threads < 1) throw UsageError("threads must be >= 1");
-  if (c.buffer_capacity < 1) throw UsageError("buffer_capacity must be >= 1");
-  const YAML::Node s = n["sac"];
-  if (s) {
-    if (s["hidden"]) {
-      c.sac.hidden = as<std::vector<int>>(s["hidden"], "config.sac.hidden");
-      for (int h : c.sac.hidden)
-        if (h < 1) throw UsageError("config.sac.hidden sizes must be >= 1");
-    }
-    read(s, "gamma", c.sac.gamma, "config.sac");
-    read(s, "actor_lr", c.sac.actor_lr, "config.sac");
-    read(s, "critic_lr", c.sac.critic_lr, "config.sac");
-    read(s, "alpha_lr", c.sac.alpha_lr, "config.sac");
-    read(s, "tau", c.sac.tau, "config.sac");
-    read(s, "batch_size", c.sac.batch_size, "config.sac");
-    read(s, "init_alpha", c.sac.init_alpha, "config.sac");
-    read(s, "log_std_min", c.sac.log_std_min, "config.sac");
-    read(s, "log_std_max", c.sac.log_std_max, "config.sac");
-    read(s, "auto_alpha", c.sac.auto_alpha, "config.sac");
-    read(s, "target_entropy_per_dim", c.sac.target_entropy_per_dim, "config.sac");
+  for (const auto& p : trainParams()) {
+    if (const auto v = at(n, p.key)) p.read(c, *v);
   }
-  if (!(c.sac.gamma > 0 && c.sac.gamma < 1)) throw UsageError("sac.gamma must be in (0, 1)");
-  if (c.sac.batch_size < 1) throw UsageError("sac.batch_size must be >= 1");
-  read(n, "goal_deltas", c.goal_deltas, "config");
-  float prob = 0.8f;
-  std::string mode = "both", sampling = c.her.sampling();
-  bool clip_final = c.her.clip_final, absorbing_terminal = c.her.absorbing_terminal;
-  int n_step = c.her.n_step;
-  read(n, "absorbing_terminal", absorbing_terminal, "config");
-  read(n, "n_step", n_step, "config");
-  if (n_step < 1 || n_step > 1000) throw UsageError("n_step must be from 1 (one-step targets, the paper's) to 1000, got " + std::to_string(n_step));
-  if (n["her"]) {
-    read(n["her"], "clip_final", clip_final, "config.her");
-    read(n["her"], "relabel_prob", prob, "config.her");
-    read(n["her"], "mode", mode, "config.her");
-    read(n["her"], "sampling", sampling, "config.her");
-  }
-  c.her = HerConfig::parse(mode, prob);
-  if (sampling != "transitions" && sampling != "episodes")
-    throw UsageError("her.sampling must be 'transitions' (uniform over stored steps) or 'episodes' (an episode, then a step: "
-                     "the paper's Alg. 2), got '" + sampling + "'");
-  c.her.episode_first = sampling == "episodes";
-  c.her.clip_final = clip_final;
-  c.her.absorbing_terminal = absorbing_terminal;
-  c.her.n_step = n_step;
-  c.her.gamma = c.sac.gamma;
+  c.her.gamma = c.sac.gamma;  // n-step sums discount with SAC's gamma
   return c;
 }
 
 }  // namespace
+
+const std::vector<TrainParam>& trainParams() {
+  using C = TrainConfig;
+  static const std::vector<TrainParam> table = [] {
+    std::vector<TrainParam> t{
+        field<std::string>("env", "environment name (a YAML under config/envs)", [](C& c) -> std::string& { return c.env; }),
+        field<std::string>("agent", "sac_her | sac_her_seq | gcp_final | gcp<N>, GCP names + _no_bg_her / _no_fg_her",
+                           [](C& c) -> std::string& { return c.agent; },
+                           [](const std::string& a) {
+                             AgentSpec::parse(a);  // throws, listing the valid names
+                             return std::string();
+                           }),
+        field<std::uint64_t>("seed", "random seed", [](C& c) -> std::uint64_t& { return c.seed; }),
+        field<long>("steps", "environment steps", [](C& c) -> long& { return c.steps; }, atLeast(1L, "steps must be >= 1")),
+        field<long>("random_steps", "uniform random actions first; updates start after them", [](C& c) -> long& { return c.random_steps; },
+                    atLeast(0L, "random_steps must be >= 0")),
+        field<long>("eval_every", "evaluation period in environment steps", [](C& c) -> long& { return c.eval_every; },
+                    atLeast(1L, "eval_every must be >= 1")),
+        field<int>("eval_episodes", "episodes per evaluation case (the paper: 10)", [](C& c) -> int& { return c.eval_episodes; },
+                   atLeast(1, "eval_episodes must be >= 1")),
+        field<long>("buffer_capacity", "replay capacity in transitions", [](C& c) -> long& { return c.buffer_capacity; },
+                    atLeast(1L, "buffer_capacity must be >= 1")),
+        field<int>("updates_per_step", "gradient updates per environment step", [](C& c) -> int& { return c.updates_per_step; }),
+        field<int>("threads", "Eigen threads for the network maths", [](C& c) -> int& { return c.threads; }, atLeast(1, "threads must be >= 1")),
+        field<double>("progress_seconds", "period of the progress line", [](C& c) -> double& { return c.progress_seconds; }),
+    };
+    TrainParam mode;
+    mode.key = "her.mode";
+    mode.doc = "both | bg_only | fg_only | none: which goals two-goal HER relabels";
+    mode.read = [](C& c, const YAML::Node& v) {
+      const HerConfig h = HerConfig::parse(as<std::string>(v, "config.her.mode"), c.her.relabel_prob);
+      c.her.relabel_bg = h.relabel_bg;
+      c.her.relabel_fg = h.relabel_fg;
+    };
+    mode.write = [](const C& c) { return YAML::Node(c.her.mode()); };
+    t.push_back(mode);
+    t.push_back(field<float>("her.relabel_prob", "probability that a sampled transition is relabelled", [](C& c) -> float& { return c.her.relabel_prob; },
+                             [](const float& p) { return p >= 0.f && p <= 1.f ? std::string() : "her.relabel_prob must be in [0, 1]"; }));
+    TrainParam sampling;
+    sampling.key = "her.sampling";
+    sampling.doc = "transitions (uniform over stored steps) | episodes (an episode, then a step: the paper's Alg. 2)";
+    sampling.read = [](C& c, const YAML::Node& v) {
+      const std::string s = as<std::string>(v, "config.her.sampling");
+      if (s != "transitions" && s != "episodes")
+        throw UsageError("her.sampling must be 'transitions' (uniform over stored steps) or 'episodes' (an episode, then a step: "
+                         "the paper's Alg. 2), got '" + s + "'");
+      c.her.episode_first = s == "episodes";
+    };
+    sampling.write = [](const C& c) { return YAML::Node(c.her.sampling()); };
+    t.push_back(sampling);
+    t.push_back(field<bool>("her.clip_final", "clip the TD target to 1 where bg = fg (goal-terminal environments; ours)",
+                            [](C& c) -> bool& { return c.her.clip_final; }));
+    t.push_back(field<bool>("goal_deltas", "absolute-goal environments also feed bg - ag and fg - ag (ours; false: the paper's input)",
+                            [](C& c) -> bool& { return c.goal_deltas; }));
+    t.push_back(field<bool>("absorbing_terminal", "end the TD target at absorbing states, a stuck Dubins car (ours)",
+                            [](C& c) -> bool& { return c.her.absorbing_terminal; }));
+    t.push_back(field<int>("n_step", "steps per TD target (1: the paper's one-step targets)", [](C& c) -> int& { return c.her.n_step; },
+                           [](const int& n) {
+                             return n >= 1 && n <= 1000 ? std::string()
+                                                        : "n_step must be from 1 (one-step targets, the paper's) to 1000, got " + std::to_string(n);
+                           }));
+    t.push_back(field<std::vector<int>>("sac.hidden", "hidden layer sizes of actor and critics", [](C& c) -> std::vector<int>& { return c.sac.hidden; },
+                                        [](const std::vector<int>& h) {
+                                          for (int x : h)
+                                            if (x < 1) return std::string("config.sac.hidden sizes must be >= 1");
+                                          return std::string();
+                                        }));
+    t.push_back(field<float>("sac.gamma", "discount factor", [](C& c) -> float& { return c.sac.gamma; },
+                             [](const float& g) { return g > 0 && g < 1 ? std::string() : "sac.gamma must be in (0, 1)"; }));
+    t.push_back(field<float>("sac.actor_lr", "policy learning rate", [](C& c) -> float& { return c.sac.actor_lr; }));
+    t.push_back(field<float>("sac.critic_lr", "Q learning rate", [](C& c) -> float& { return c.sac.critic_lr; }));
+    t.push_back(field<float>("sac.alpha_lr", "temperature learning rate", [](C& c) -> float& { return c.sac.alpha_lr; }));
+    t.push_back(field<float>("sac.tau", "Polyak factor of the target critics", [](C& c) -> float& { return c.sac.tau; }));
+    t.push_back(field<int>("sac.batch_size", "transitions per gradient update", [](C& c) -> int& { return c.sac.batch_size; },
+                           atLeast(1, "sac.batch_size must be >= 1")));
+    t.push_back(field<float>("sac.init_alpha", "initial temperature", [](C& c) -> float& { return c.sac.init_alpha; }));
+    t.push_back(field<float>("sac.log_std_min", "lower bound of the policy's log standard deviation", [](C& c) -> float& { return c.sac.log_std_min; }));
+    t.push_back(field<float>("sac.log_std_max", "upper bound of the policy's log standard deviation", [](C& c) -> float& { return c.sac.log_std_max; }));
+    t.push_back(field<bool>("sac.auto_alpha", "learn the temperature towards the target entropy", [](C& c) -> bool& { return c.sac.auto_alpha; }));
+    t.push_back(field<float>("sac.target_entropy_per_dim", "target entropy per action dimension (-1: SAC's -dim(A))",
+                             [](C& c) -> float& { return c.sac.target_entropy_per_dim; }));
+    return t;
+  }();
+  return table;
+}
+
+std::string TrainParam::flag() const {
+  std::string f = key;
+  for (char& ch : f)
+    if (ch == '.' || ch == '_') ch = '-';
+  return f;
+}
+
+std::string TrainParam::rosparam() const {
+  std::string r = key;
+  for (char& ch : r)
+    if (ch == '.') ch = '/';
+  return r;
+}
+
+void setAt(YAML::Node& n, const std::string& key, const YAML::Node& value) {
+  const auto dot = key.find('.');
+  if (dot == std::string::npos) {
+    n[key] = value;
+    return;
+  }
+  YAML::Node sub = n[key.substr(0, dot)];
+  sub[key.substr(dot + 1)] = value;
+}
 
 TrainConfig TrainConfig::resolve(const std::string& env, const std::string& agent, const YAML::Node& given) {
   YAML::Node env_config = loadEnvConfig(env);
@@ -145,10 +233,12 @@ TrainConfig TrainConfig::resolve(const std::string& env, const std::string& agen
   n["env"] = env;
   n["agent"] = agent;
   const YAML::Node defaults = env_config["train"];
-  checkKeys(defaults, kTrainKeys, env + ".train");
+  checkAgainstTable(defaults, env + ".train");
   overlay(n, defaults);
   if (env_config["sac"]) {
-    checkKeys(env_config["sac"], kSacKeys, env + ".sac");
+    YAML::Node sac_only;
+    sac_only["sac"] = env_config["sac"];
+    checkAgainstTable(sac_only, env);
     YAML::Node wrap;
     wrap["sac"] = env_config["sac"];
     overlay(n, wrap);
@@ -179,36 +269,7 @@ TrainConfig TrainConfig::fromYaml(const YAML::Node& node) {
 
 YAML::Node TrainConfig::toYaml() const {
   YAML::Node n;
-  n["env"] = env;
-  n["agent"] = agent;
-  n["seed"] = seed;
-  n["steps"] = steps;
-  n["random_steps"] = random_steps;
-  n["eval_every"] = eval_every;
-  n["eval_episodes"] = eval_episodes;
-  n["buffer_capacity"] = buffer_capacity;
-  n["updates_per_step"] = updates_per_step;
-  n["threads"] = threads;
-  n["progress_seconds"] = progress_seconds;
-  n["her"]["mode"] = her.mode();
-  n["her"]["relabel_prob"] = her.relabel_prob;
-  n["her"]["sampling"] = her.sampling();
-  n["her"]["clip_final"] = her.clip_final;
-  n["goal_deltas"] = goal_deltas;
-  n["absorbing_terminal"] = her.absorbing_terminal;
-  n["n_step"] = her.n_step;
-  n["sac"]["hidden"] = sac.hidden;
-  n["sac"]["gamma"] = sac.gamma;
-  n["sac"]["actor_lr"] = sac.actor_lr;
-  n["sac"]["critic_lr"] = sac.critic_lr;
-  n["sac"]["alpha_lr"] = sac.alpha_lr;
-  n["sac"]["tau"] = sac.tau;
-  n["sac"]["batch_size"] = sac.batch_size;
-  n["sac"]["init_alpha"] = sac.init_alpha;
-  n["sac"]["log_std_min"] = sac.log_std_min;
-  n["sac"]["log_std_max"] = sac.log_std_max;
-  n["sac"]["auto_alpha"] = sac.auto_alpha;
-  n["sac"]["target_entropy_per_dim"] = sac.target_entropy_per_dim;
+  for (const auto& p : trainParams()) setAt(n, p.key, p.write(*this));
   n["env_config"] = env_config;
   return n;
 }

@@ -2,12 +2,33 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cstdint>
+#include <functional>
 #include <string>
+#include <vector>
 
 #include "gcp_core/agent/agent_spec.h"
 #include "gcp_core/sac/sac_config.h"
 
 namespace gcp::core {
+
+struct TrainConfig;
+
+/// One hyper-parameter, declared once: its config.yaml key ("steps", "sac.gamma", "her.mode"), a one-line doc, how
+/// it is read into a TrainConfig (its check included: UsageError naming the key) and written back. config.yaml,
+/// the environment YAMLs' train and sac sections, gcp_train's flags and agent_node's rosparams all go through it.
+struct TrainParam {
+  std::string key, doc;
+  std::function<void(TrainConfig&, const YAML::Node&)> read;
+  std::function<YAML::Node(const TrainConfig&)> write;
+  /// The command-line flag: the key with '.' and '_' as '-' (--random-steps, --sac-gamma, --her-mode).
+  std::string flag() const;
+  /// The private rosparam: the key with '.' as '/' (~sac/gamma), as <rosparam command="load"> nests a map.
+  std::string rosparam() const;
+};
+/// Every hyper-parameter of a run, in config.yaml's order.
+const std::vector<TrainParam>& trainParams();
+/// Put `value` at a dotted key of a map ("sac.gamma" -> n["sac"]["gamma"]).
+void setAt(YAML::Node& n, const std::string& key, const YAML::Node& value);
 
 /// Everything one training run depends on; written out fully resolved as config.yaml.
 struct TrainConfig {

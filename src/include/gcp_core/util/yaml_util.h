@@ -2,6 +2,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "gcp_core/util/types.h"
@@ -13,12 +14,23 @@ YAML::Node loadYamlFile(const std::string& path);
 /// Required key of a map node; throws UsageError "missing key <where>.<key>".
 YAML::Node need(const YAML::Node& node, const std::string& key, const std::string& where);
 /// Scalar of a node converted to T; throws UsageError naming the key and the expected type.
+/// What a value of type T looks like, for messages.
+template <typename T>
+const char* expected() {
+  if constexpr (std::is_same_v<T, bool>) return "true or false";
+  else if constexpr (std::is_integral_v<T> && std::is_unsigned_v<T>) return "an integer >= 0";
+  else if constexpr (std::is_integral_v<T>) return "an integer";
+  else if constexpr (std::is_floating_point_v<T>) return "a number";
+  else if constexpr (std::is_same_v<T, std::string>) return "a string";
+  else return "a list";
+}
 template <typename T>
 T as(const YAML::Node& node, const std::string& what) {
   try {
     return node.as<T>();
   } catch (const YAML::Exception&) {
-    throw UsageError(what + " has the wrong type");
+    const std::string got = node.IsScalar() ? ", got '" + node.Scalar() + "'" : "";
+    throw UsageError(what + " has the wrong type: expected " + expected<T>() + got);
   }
 }
 /// Sequence of numbers as a vector, with an optional required size (-1: any).
