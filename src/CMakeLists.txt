@@ -34,6 +34,7 @@ add_library(gcp_core
   src/replay/episode_buffer.cpp
   src/sac/sac.cpp
   src/tabular/directed_grid.cpp
+  src/train/episode_driver.cpp
   src/train/evaluator.cpp
   src/train/run_folder.cpp
   src/train/train_config.cpp

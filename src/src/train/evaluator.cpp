@@ -4,7 +4,7 @@
 #include <fstream>
 #include <limits>
 
-#include "gcp_core/agent/goal_tracker.h"
+#include "gcp_core/train/episode_driver.h"
 #include "gcp_core/util/yaml_util.h"
 
 namespace gcp::core {
@@ -33,33 +33,26 @@ std::vector<std::string> splitCsv(const std::string& line) {
 EpisodeOutcome runEpisode(StepSource& source, const Env& rules, Policy& policy, const EvalCase& c, Rng& rng, bool deterministic,
                           bool record, TrainObserver* observer) {
   EpisodeOutcome o;
-  const EpisodeStart s0 = source.resetTo(c);
-  GoalTracker tracker(policy.planner(), policy.spec());
-  tracker.reset(s0.achieved_goal, s0.env_goal);
-  Vector obs = s0.obs, ag = s0.achieved_goal;
+  EpisodeDriver d(source, rules, policy.planner(), policy.spec());
+  d.resetTo(c);
   std::vector<Vector> cols;
   bool failed = false;
   for (int t = 0; t < rules.maxEpisodeSteps(); ++t) {
-    const auto [bg, fg] = tracker.conditioning();
-    const Vector a = policy.act(obs, ag, bg, fg, deterministic, rng);
+    const auto [bg, fg] = d.conditioning();
+    const Vector a = policy.act(d.obs(), d.achievedGoal(), bg, fg, deterministic, rng);
     if (record) {  // with the critic's value of the action taken: where along the way the policy loses hope
-      Vector col(obs.size() + 2 * bg.size() + a.size() + 1);
-      col << obs, bg, fg, a, policy.q(obs, ag, bg, fg, a);
+      Vector col(d.obs().size() + 2 * bg.size() + a.size() + 1);
+      col << d.obs(), bg, fg, a, policy.q(d.obs(), d.achievedGoal(), bg, fg, a);
       cols.push_back(col);
     }
-    source.begin(a);
-    const StepResult r = source.finish();
+    d.send(a);
+    const StepResult& r = d.receive(observer);
     o.ret += r.reward;
     ++o.steps;
-    if (o.time_to_goal < 0 && rules.reached(r.achieved_path, s0.env_goal)) o.time_to_goal = t + 1;
+    if (o.time_to_goal < 0 && rules.reached(r.achieved_path, d.envGoal())) o.time_to_goal = t + 1;
     failed = failed || rules.failed(r.obs);
-    if (r.terminal || r.truncated) break;
-    obs = r.obs;
-    ag = r.achieved_path.col(r.achieved_path.cols() - 1);
-    if (tracker.update(rules, r)) {
-      ++o.switches;
-      if (observer != nullptr) observer->onSwitch(tracker.lastSwitch());
-    }
+    if (d.ended()) break;
+    o.switches += d.switched() ? 1 : 0;
   }
   o.success = o.time_to_goal > 0 && !failed;
   if (record && !cols.empty()) {

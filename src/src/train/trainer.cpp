@@ -97,7 +97,7 @@ void Trainer::run(const std::string& out, std::ostream& log, const RunOptions& o
   StepSource& source = options.source != nullptr ? *options.source : local;
   TrainProgress progress;
   progress.steps = config_.steps;
-  GoalTracker tracker(policy_->planner(), policy_->spec());
+  EpisodeDriver driver(source, env, policy_->planner(), policy_->spec());
   EpisodeWriter writer;
   Window w;
   double ep_ret = 0;
@@ -121,28 +121,25 @@ void Trainer::run(const std::string& out, std::ostream& log, const RunOptions& o
   };
   do_eval(0);
 
-  Vector obs, ag;
   long episode = 0;
   for (long step = 0; step < config_.steps; ++step) {
     if (need_reset) {
-      const EpisodeStart s0 = source.reset();
-      tracker.reset(s0.achieved_goal, s0.env_goal);
-      writer.begin(s0.obs, s0.achieved_goal, s0.env_goal);
-      obs = s0.obs;
-      ag = s0.achieved_goal;
+      driver.reset();
+      writer.begin(driver.obs(), driver.achievedGoal(), driver.envGoal());
       ep_ret = 0;
       ep_success = false;
       need_reset = false;
       ++episode;
     }
-    const auto [bg, fg] = tracker.conditioning();
+    const auto [bg, fg] = driver.conditioning();
+    const Vector obs = driver.obs(), ag = driver.achievedGoal();  // s_t, as the step moves the driver on
     Vector action(env.actionDim());
     if (step < config_.random_steps) {
       for (Eigen::Index k = 0; k < action.size(); ++k) action[k] = static_cast<float>(rngs_.act.uniform(-1.0, 1.0));
     } else {
       action = policy_->act(obs, ag, bg, fg, false, rngs_.act);
     }
-    source.begin(action);
+    driver.send(action);
 
     // the update sees only finished episodes, none of which this step can change
     if (step + 1 > config_.random_steps && buffer_->transitions() > 0) {
@@ -163,8 +160,8 @@ void Trainer::run(const std::string& out, std::ostream& log, const RunOptions& o
       }
     }
 
-    const StepResult r = source.finish();
-    const Vector next_ag = r.achieved_path.col(r.achieved_path.cols() - 1);
+    const StepResult& r = driver.receive(options.observer);
+    const Vector& next_ag = driver.achievedGoal();
     if (transitions.is_open()) {
       transitions << step << "," << episode << "," << writer.length() << "," << floats(obs) << "," << floats(ag) << "," << floats(bg) << ","
                   << floats(fg) << "," << floats(action) << "," << floats(Vector::Constant(1, r.reward)) << "," << r.terminal << ","
@@ -173,16 +170,11 @@ void Trainer::run(const std::string& out, std::ostream& log, const RunOptions& o
     writer.add(action, bg, fg, r, next_ag);
     ep_ret += r.reward;
     ep_success = ep_success || (r.terminal && !env.failed(r.obs));
-    const bool done = r.terminal || r.truncated;
-    if (!done && tracker.update(env, r)) {
-      ++progress.goal_switches;
-      if (options.observer != nullptr) options.observer->onSwitch(tracker.lastSwitch());
-    }
-    obs = r.obs;
-    ag = next_ag;
+    const bool done = driver.ended();
+    progress.goal_switches += driver.switched() ? 1 : 0;
     if (done) {
       ++progress.episodes;
-      w.switches += tracker.switches();
+      w.switches += driver.tracker().switches();
       w.len += writer.length();
       buffer_->add(writer.finish());
       w.ret += ep_ret;

@@ -10,6 +10,7 @@
 #include "gcp_core/planner/planner.h"
 #include "gcp_core/replay/episode_buffer.h"
 #include "gcp_core/sac/sac.h"
+#include "gcp_core/train/episode_driver.h"
 #include "gcp_core/train/evaluator.h"
 #include "gcp_core/train/run_folder.h"
 #include "gcp_core/train/step_source.h"
