@@ -37,6 +37,7 @@ add_library(gcp_core
   src/train/episode_driver.cpp
   src/train/evaluator.cpp
   src/train/run_folder.cpp
+  src/train/run_logs.cpp
   src/train/train_config.cpp
   src/train/trainer.cpp
   src/util/yaml_util.cpp

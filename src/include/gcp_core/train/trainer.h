@@ -13,11 +13,22 @@
 #include "gcp_core/train/episode_driver.h"
 #include "gcp_core/train/evaluator.h"
 #include "gcp_core/train/run_folder.h"
+#include "gcp_core/train/run_logs.h"
 #include "gcp_core/train/step_source.h"
 #include "gcp_core/train/train_config.h"
 #include "gcp_core/util/run_rngs.h"
 
 namespace gcp::core {
+
+/// The training episode in progress: its number, return and success (the environment's goal reached, no failure).
+struct EpisodeTally {
+  long episode = 0;
+  double ret = 0;
+  bool success = false;
+  /// Start the next training episode.
+  void start(EpisodeDriver& driver, EpisodeWriter& writer);
+  void add(const StepResult& r, const Env& rules);
+};
 
 /// How a training run is driven and what it writes besides its logs.
 struct RunOptions {
@@ -54,6 +65,12 @@ class Trainer {
   EvalSummary evaluateNow(long step, bool deterministic);
 
  private:
+  Vector randomAction();
+  /// updates_per_step SAC updates on HER-relabelled batches, logged to train.csv.
+  void learn(TrainCsv& csv, TrainProgress& progress);
+  void finishEpisode(const EpisodeTally& tally, const EpisodeDriver& driver, EpisodeWriter& writer, TrainCsv& csv,
+                     TrainProgress& progress);
+
   TrainConfig config_;
   RunRngs rngs_;
   std::unique_ptr<Env> env_, eval_env_;

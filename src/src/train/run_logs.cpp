@@ -1,0 +1,133 @@
+#include "gcp_core/train/run_logs.h"
+
+#include <cmath>
+#include <cstdio>
+#include <iomanip>
+#include <ostream>
+#include <sstream>
+
+#include "gcp_core/train/run_folder.h"
+
+namespace gcp::core {
+namespace fs = std::filesystem;
+namespace {
+std::string num(double v) {
+  if (std::isnan(v)) return "nan";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
+
+/// Values separated by spaces, to round-trip precision (one CSV field).
+std::string floats(const Vector& v) {
+  std::string s;
+  char buf[32];
+  for (Eigen::Index i = 0; i < v.size(); ++i) {
+    std::snprintf(buf, sizeof buf, i == 0 ? "%.9g" : " %.9g", static_cast<double>(v[i]));
+    s += buf;
+  }
+  return s;
+}
+
+std::string duration(double s) {
+  if (!std::isfinite(s) || s < 0) return "?";
+  const long t = std::lround(s);
+  std::ostringstream o;
+  if (t >= 3600) o << t / 3600 << "h";
+  if (t >= 60) o << std::setw(t >= 3600 ? 2 : 1) << std::setfill('0') << (t % 3600) / 60 << "m";
+  o << std::setw(t >= 60 ? 2 : 1) << std::setfill('0') << t % 60 << "s";
+  return o.str();
+}
+
+}  // namespace
+
+TrainCsv::TrainCsv(const fs::path& path) : f_(path) {
+  if (!f_) throw UsageError("cannot write " + path.string());
+  // her_replanned: share of sampled transitions whose bg' the planner recomputed; her_bg_behind: share of those whose
+  // bg' lies behind the agent's motion, more than 120 degrees from it (goalBehind: a goal a car must turn round
+  // for); steps_per_s last (wall clock)
+  f_ << "step,episodes,episode_return,success,episode_length,goal_switches,critic_loss,actor_loss,alpha,entropy,q_mean,"
+        "her_replanned,her_bg_behind,steps_per_s\n";
+}
+
+void TrainCsv::episode(double ret, bool success, int length, int switches) {
+  w_.switches += switches;
+  w_.len += length;
+  w_.ret += ret;
+  w_.success += success ? 1 : 0;
+  ++w_.episodes;
+}
+
+void TrainCsv::update(const SacStats& st, const SampledGoals& sg, int batch) {
+  w_.sampled += batch;
+  w_.replanned += sg.planner_queries;
+  w_.behind += sg.behind;
+  w_.critic += st.critic_loss;
+  w_.actor += st.actor_loss;
+  w_.alpha += st.alpha;
+  w_.entropy += st.entropy;
+  w_.q += st.q_mean;
+  ++w_.updates;
+}
+
+void TrainCsv::row(long step, double steps_per_s) {
+  const double e = std::max(1, w_.episodes), u = std::max(1, w_.updates);
+  f_ << step << "," << w_.episodes << "," << num(w_.ret / e) << "," << num(w_.success / e) << "," << num(w_.len / e) << ","
+     << num(w_.switches / e) << "," << num(w_.critic / u) << "," << num(w_.actor / u) << "," << num(w_.alpha / u) << ","
+     << num(w_.entropy / u) << "," << num(w_.q / u) << "," << num(static_cast<double>(w_.replanned) / std::max(1L, w_.sampled)) << ","
+     << num(static_cast<double>(w_.behind) / std::max(1L, w_.replanned)) << "," << num(steps_per_s) << "\n";
+  f_.flush();
+  w_ = Window{};
+}
+
+EvalLog::EvalLog(const fs::path& out)
+    : f_(out / "eval.csv"), ckpt_((out / "checkpoint.bin").string()), best_((out / "best.bin").string()) {
+  if (!f_) throw UsageError("cannot write " + (out / "eval.csv").string());
+  // success_rate (and time to goal, return): the stochastic policy, eval_episodes per case (the paper's
+  // protocol); deterministic_success_rate: tanh of the mean, once per case where the environment is deterministic
+  f_ << "step,success_rate,mean_time_to_goal,mean_return,episodes,deterministic_success_rate\n";
+}
+
+double EvalLog::record(long step, const EvalSummary& s, const EvalSummary& d, const Sac& sac) {
+  f_ << step << "," << num(s.success_rate) << "," << num(s.mean_time_to_goal) << "," << num(s.mean_return) << "," << s.episodes << ","
+     << num(d.success_rate) << "\n";
+  f_.flush();
+  saveCheckpoint(ckpt_, sac, step);
+  if (s.success_rate >= best_success_) {  // the latest on ties
+    best_success_ = s.success_rate;
+    saveCheckpoint(best_, sac, step);
+  }
+  return s.success_rate;
+}
+
+TransitionsCsv::TransitionsCsv(const fs::path& path) {
+  if (path.empty()) return;
+  f_.open(path);
+  if (!f_) throw UsageError("cannot write " + path.string());
+  f_ << "step,episode,t,obs,achieved_goal,bg,fg,action,reward,terminal,truncated,next_achieved_goal\n";
+}
+
+void TransitionsCsv::write(long step, long episode, int t, const Vector& obs, const Vector& ag, const Vector& bg, const Vector& fg,
+                           const Vector& action, const StepResult& r, const Vector& next_ag) {
+  if (!f_.is_open()) return;
+  f_ << step << "," << episode << "," << t << "," << floats(obs) << "," << floats(ag) << "," << floats(bg) << "," << floats(fg) << ","
+     << floats(action) << "," << floats(Vector::Constant(1, r.reward)) << "," << r.terminal << "," << r.truncated << "," << floats(next_ag)
+     << "\n";
+}
+
+ProgressLine::ProgressLine(std::ostream& log, std::string prefix, double period, long steps)
+    : log_(log), prefix_(std::move(prefix)), period_(period), steps_(steps), start_(std::chrono::steady_clock::now()), last_(start_) {}
+
+double ProgressLine::elapsed() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count(); }
+
+void ProgressLine::tick(long step, double success) {
+  const auto now = std::chrono::steady_clock::now();
+  if (std::chrono::duration<double>(now - last_).count() < period_ && step != steps_) return;
+  last_ = now;
+  const double rate = step / elapsed();
+  log_ << "[" << prefix_ << "] step " << step << "/" << steps_ << " (" << std::fixed << std::setprecision(1) << 100.0 * step / steps_
+       << "%) | " << std::setprecision(0) << rate << " steps/s | ETA " << duration((steps_ - step) / rate) << " | success "
+       << std::setprecision(2) << success << std::defaultfloat << std::endl;
+}
+
+}  // namespace gcp::core
