@@ -9,6 +9,7 @@
   <arg name="cases" default="eval_set" doc="CSV of cases with columns start and goal (eval_set: the environment's evaluation set)"/>
   <arg name="planner" default="service" doc="service: plans from planner_node; local: the same planner inside agent_node"/>
   <arg name="planner_type" default="yaml" doc="yaml: the environment YAML's planner; graph, line or ompl: that planner instead (OMPL settings: the YAML's ompl section)"/>
+  <arg name="out" default="" doc="folder for results.csv, as gcp_eval --out writes it for the same run, cases and seed (empty: none)"/>
   <arg name="record" default="false" doc="write a rosbag of goal_switch, state and action into the run folder"/>
   <arg name="bag" default="auto" doc="rosbag path when record is true (auto: execute.bag in the run folder)"/>
   <arg name="rviz" default="false" doc="open rviz with the map, agent frame, plan and goal (Debian package rviz)"/>
@@ -29,6 +30,7 @@
     <param name="episodes" value="$(arg episodes)"/>
     <param name="deterministic" value="$(arg deterministic)"/>
     <param if="$(eval arg('cases') != 'eval_set')" name="cases" value="$(arg cases)"/>
+    <param if="$(eval arg('out') != '')" name="out" value="$(arg out)"/>
     <param name="planner" value="$(arg planner)"/>
     <param if="$(eval arg('planner_type') != 'yaml')" name="planner_type" value="$(arg planner_type)"/>
     <param name="listeners" value="$(arg listeners)"/>

@@ -15,4 +15,7 @@ if(CATKIN_ENABLE_TESTING)
     add_rostest_gtest(${client}_test test/${launch}.test test/test_${client}.cpp test/rostest_main.cpp)
     gcp_link(${client}_test)
   endforeach()
+  # execute_test compares agent_node's results.csv with gcp_eval's
+  target_compile_definitions(execute_test PRIVATE GCP_EVAL="$<TARGET_FILE:gcp_eval>")
+  add_dependencies(execute_test gcp_eval)
 endif()

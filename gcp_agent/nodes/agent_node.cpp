@@ -18,6 +18,7 @@
 //   ~run (string, required)      run folder (config.yaml, checkpoint.bin) of gcp_train or of mode train
 //   ~episodes (int, 1)           episodes per case
 //   ~cases (string)              CSV of cases with columns start and goal (default: the evaluation set)
+//   ~out (string, "")            folder to write results.csv into, as gcp_eval --out does (byte-identical)
 // Publishes every bg switch on goal_switch, gcp_msgs/TrainingStatus on status at 1 Hz (latched; the last
 // one when done), and logs progress.
 #include <ros/ros.h>
@@ -139,6 +140,9 @@ void execute(ros::NodeHandle& nh, ros::NodeHandle& pnh, const std::string& plann
   std::string case_file;
   const auto cases = pnh.getParam("cases", case_file) && !case_file.empty() ? core::readCases(case_file, rules) : rules.evalCases();
   core::Rng rng = core::RunRngs::eval(loaded.config.seed, loaded.step, deterministic);
+  std::string out;
+  pnh.param<std::string>("out", out, "");
+  std::vector<core::EpisodeOutcome> outcomes;
   int ok = 0, total = 0;
   for (std::size_t ci = 0; ci < cases.size() && ros::ok(); ++ci)
     for (int k = 0; k < episodes && ros::ok(); ++k) {
@@ -148,7 +152,13 @@ void execute(ros::NodeHandle& nh, ros::NodeHandle& pnh, const std::string& plann
       ++total;
       ok += o.success;
       ROS_INFO("agent_node: case %zu episode %d: %s in %d steps, %d goal switches", ci, k, o.success ? "reached" : "missed", o.steps, o.switches);
+      outcomes.push_back(o);
     }
+  if (!out.empty() && ros::ok()) {  // what gcp_eval --out writes for the same run, cases and seed
+    std::filesystem::create_directories(out);
+    core::writeResults(out + "/results.csv", cases, episodes, outcomes);
+    ROS_INFO("agent_node: results: %s/results.csv", out.c_str());
+  }
   core::TrainProgress& p = reporter.progress();
   p.step = loaded.step;
   p.success_rate = total > 0 ? static_cast<double>(ok) / total : 0.0;

@@ -62,16 +62,14 @@ int main(int argc, char** argv) {
     core::Rng rng = core::RunRngs::eval(cfg.seed, step, deterministic);
     const core::EvalSummary s =
         core::evaluate(env, *loaded.policy, cases, per_case, rng, deterministic, &outcomes, true);
-    std::ofstream res(out / "results.csv"), traj(out / "trajectories.csv");
-    res << "case,episode,start,goal,success,steps,time_to_goal,return,goal_switches\n";
+    core::writeResults((out / "results.csv").string(), cases, per_case, outcomes);
+    std::ofstream traj(out / "trajectories.csv");
     traj << "case,episode,step,obs,bg,fg,action,q\n";
     const int od = env.obsDim(), gd = env.goalDim(), ad = env.actionDim();
     for (std::size_t i = 0; i < outcomes.size(); ++i) {
       const auto& o = outcomes[i];
       const std::size_t ci = i / per_case;
       const int ep = static_cast<int>(i % per_case);
-      res << ci << "," << ep << "," << vec(cases[ci].start) << "," << vec(cases[ci].goal) << "," << (o.success ? 1 : 0) << "," << o.steps
-          << "," << o.time_to_goal << "," << o.ret << "," << o.switches << "\n";
       for (Eigen::Index k = 0; k < o.trajectory.cols(); ++k) {
         const auto c = o.trajectory.col(k);
         traj << ci << "," << ep << "," << k << "," << vec(c.head(od)) << "," << vec(c.segment(od, gd)) << "," << vec(c.segment(od + gd, gd))

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <fstream>
 #include <limits>
+#include <sstream>
 
 #include "gcp_core/train/episode_driver.h"
 #include "gcp_core/util/yaml_util.h"
@@ -89,6 +90,24 @@ EvalSummary evaluate(Env& env, Policy& policy, const std::vector<EvalCase>& case
   }
   s.mean_time_to_goal = ok > 0 ? ttg / ok : std::numeric_limits<double>::quiet_NaN();
   return s;
+}
+
+void writeResults(const std::string& path, const std::vector<EvalCase>& cases, int episodes_per_case,
+                  const std::vector<EpisodeOutcome>& outcomes) {
+  std::ofstream res(path);
+  if (!res) throw UsageError("cannot write " + path);
+  auto vec = [](const Vector& v) {
+    std::ostringstream s;
+    for (Eigen::Index i = 0; i < v.size(); ++i) s << (i ? " " : "") << v[i];
+    return s.str();
+  };
+  res << "case,episode,start,goal,success,steps,time_to_goal,return,goal_switches\n";
+  for (std::size_t i = 0; i < outcomes.size(); ++i) {
+    const auto& o = outcomes[i];
+    const std::size_t ci = i / static_cast<std::size_t>(episodes_per_case);
+    res << ci << "," << i % static_cast<std::size_t>(episodes_per_case) << "," << vec(cases[ci].start) << "," << vec(cases[ci].goal) << ","
+        << (o.success ? 1 : 0) << "," << o.steps << "," << o.time_to_goal << "," << o.ret << "," << o.switches << "\n";
+  }
 }
 
 std::vector<EvalCase> readCases(const std::string& path, const Env& env) {

@@ -36,6 +36,12 @@ EpisodeOutcome runEpisode(Env& env, Policy& policy, const EvalCase& c, Rng& rng,
 EvalSummary evaluate(Env& env, Policy& policy, const std::vector<EvalCase>& cases, int episodes_per_case, Rng& rng, bool deterministic,
                      std::vector<EpisodeOutcome>* outcomes = nullptr, bool record = false);
 
+/// results.csv of an evaluation: one row per episode (case, episode, start, goal, success, steps, time_to_goal,
+/// return, goal_switches), `outcomes` ordered case by case as evaluate() returns them. gcp_eval and agent_node's
+/// execute mode both write it, so the two agree byte for byte on the same run, cases and seed.
+void writeResults(const std::string& path, const std::vector<EvalCase>& cases, int episodes_per_case,
+                  const std::vector<EpisodeOutcome>& outcomes);
+
 /// Cases from a CSV with columns start and goal (values separated by spaces), checked against the environment's
 /// start and goal sizes; throws UsageError naming the file and line of a bad row.
 std::vector<EvalCase> readCases(const std::string& path, const Env& env);
