@@ -1,6 +1,6 @@
 // agent_node: trains (~mode train) or runs (~mode execute) a GCP-N policy through the ROS graph: steps come
 // from sim_node (service reset, topics state / action, lock-step mode), plans from planner_node (services
-// plan_path, next_goals). The learning is gcp_core's Trainer, the episode loop gcp_core's runEpisode.
+// plan_path, next_goals). The learning is gcp_core's train(), every episode gcp_core's EpisodeDriver.
 //   ~mode (string, execute)      train | execute
 //   ~planner (string, service)   service: plans from planner_node; local: the core planner in this process
 //   ~planner_type (string, "")  graph | line | ompl instead of the YAML's planner.type (the local planner)
@@ -100,9 +100,9 @@ void train(ros::NodeHandle& nh, ros::NodeHandle& pnh, const std::string& planner
   pnh.param<std::string>("agent", agent, "gcp2");
   core::TrainConfig cfg = core::TrainConfig::resolve(env, agent, overridesFromParams(pnh));
   core::selectPlanner(cfg.env_config, planner_type);  // the local planner's type (graph | line | ompl)
-  core::Trainer trainer(cfg, remotePlanner(nh, planner, cfg));
-  RosSim sim(nh, trainer.evalEnv());  // goal reached and failure: the same environment's rules
-  Reporter reporter(nh, sim, trainer.sac());
+  const std::unique_ptr<core::Env> rules = core::makeEnv(cfg.env_config);  // goal reached and failure: the simulator's rules
+  RosSim sim(nh, *rules);
+  Reporter reporter(nh, sim);
   connect(planner, sim, reporter, listeners);
   ROS_INFO("agent_node: training %s on %s, seed %lu, %ld steps -> %s (planner: %s)", cfg.agent.c_str(), cfg.env.c_str(),
            static_cast<unsigned long>(cfg.seed), cfg.steps, run.c_str(), planner.c_str());
@@ -113,7 +113,7 @@ void train(ros::NodeHandle& nh, ros::NodeHandle& pnh, const std::string& planner
   opt.observer = &reporter;
   opt.log_prefix = "agent_node";
   pnh.param("transitions", opt.transitions, false);
-  trainer.run(run, log, opt);
+  core::train(cfg, remotePlanner(nh, planner, cfg), run, log, opt);
   reporter.publish(true);
   ROS_INFO("agent_node: done: %s/eval.csv (success_rate %g at step %ld), %lu goal switches published", run.c_str(),
            reporter.progress().success_rate, cfg.steps, static_cast<unsigned long>(reporter.switches()));
@@ -130,7 +130,7 @@ void execute(ros::NodeHandle& nh, ros::NodeHandle& pnh, const std::string& plann
   core::LoadedRun loaded = core::loadRun(run, "latest", planner_type, remotePlanner(nh, planner, probe));
   const core::Env& rules = *loaded.env;
   RosSim sim(nh, rules);
-  Reporter reporter(nh, sim, loaded.policy->sac());
+  Reporter reporter(nh, sim);
   connect(planner, sim, reporter, listeners);
   int episodes = 1;
   pnh.param("episodes", episodes, 1);
@@ -161,6 +161,7 @@ void execute(ros::NodeHandle& nh, ros::NodeHandle& pnh, const std::string& plann
   }
   core::TrainProgress& p = reporter.progress();
   p.step = loaded.step;
+  p.last_update.alpha = loaded.policy->sac().alpha();
   p.success_rate = total > 0 ? static_cast<double>(ok) / total : 0.0;
   reporter.publish(true);
   ROS_INFO("agent_node: success_rate: %g over %d episodes (checkpoint step %ld), %lu goal switches published", p.success_rate, total,

@@ -9,7 +9,7 @@
 
 namespace gcp::agent {
 
-Reporter::Reporter(ros::NodeHandle& nh, const RosSim& sim, const core::Sac& sac) : sim_(sim), sac_(sac) {
+Reporter::Reporter(ros::NodeHandle& nh, const RosSim& sim) : sim_(sim) {
   switch_pub_ = nh.advertise<gcp_msgs::GoalSwitch>("goal_switch", 100);
   status_pub_ = nh.advertise<gcp_msgs::TrainingStatus>("status", 1, true);
 }
@@ -58,7 +58,7 @@ void Reporter::publish(bool done) {
   st.success_rate = static_cast<float>(progress_.success_rate);
   st.critic_loss = progress_.last_update.critic_loss;
   st.actor_loss = progress_.last_update.actor_loss;
-  st.temperature = sac_.alpha();
+  st.temperature = progress_.last_update.alpha;  // the temperature after the latest update (0 before the first)
   st.goal_switches = switches_;
   st.done = done;
   status_pub_.publish(st);

@@ -5,7 +5,6 @@
 
 #include <sstream>
 
-#include "gcp_core/sac/sac.h"
 #include "gcp_core/train/step_source.h"
 #include "ros_sim.h"
 
@@ -14,7 +13,7 @@ namespace gcp::agent {
 /// Publishes goal switches and the 1 Hz status of a run.
 class Reporter : public core::TrainObserver {
  public:
-  Reporter(ros::NodeHandle& nh, const RosSim& sim, const core::Sac& sac);
+  Reporter(ros::NodeHandle& nh, const RosSim& sim);
   /// Wait until `listeners` nodes subscribe to goal_switch (a recorder started with the launch file).
   void waitForListeners(int listeners, double seconds);
   void onSwitch(const core::GoalSwitch& sw) override;
@@ -27,7 +26,6 @@ class Reporter : public core::TrainObserver {
 
  private:
   const RosSim& sim_;
-  const core::Sac& sac_;
   ros::Publisher switch_pub_, status_pub_;
   core::TrainProgress progress_;
   ros::WallTime last_status_;

@@ -78,4 +78,11 @@ class Trainer {
   std::unique_ptr<EpisodeBuffer> buffer_;
 };
 
+/// One training run into the folder `out`: what gcp_train does, and agent_node's train mode through ROS
+/// (options.source: sim_node; `planner`: planner_node's client, or nullptr for the environment's own).
+inline void train(const TrainConfig& config, std::unique_ptr<Planner> planner, const std::string& out, std::ostream& log,
+                  const RunOptions& options = {}) {
+  Trainer(config, std::move(planner)).run(out, log, options);
+}
+
 }  // namespace gcp::core
