@@ -80,6 +80,60 @@ void EpisodeBuffer::add(Episode ep) {
   }
 }
 
+std::pair<std::size_t, int> EpisodeBuffer::draw(Rng& rng) const {
+  if (her_.episode_first) {  // the paper's Alg. 2: an episode, then a step of it
+    const auto e = static_cast<std::size_t>(rng.uniformInt(0, static_cast<long>(episodes_.size()) - 1));
+    return {e, static_cast<int>(rng.uniformInt(0, episodes_[e].length() - 1))};
+  }
+  const long flat = static_cast<long>(rng.uniformInt(0, transitions_ - 1));
+  const auto e = static_cast<std::size_t>(std::upper_bound(cumulative_.begin(), cumulative_.end(), flat) - cumulative_.begin());
+  return {e, static_cast<int>(flat - (e == 0 ? 0 : cumulative_[e - 1]))};
+}
+
+EpisodeBuffer::Target EpisodeBuffer::target(const Episode& ep, int t, const Vector& bg, const Vector& fg) const {
+  // rewards of the (relabelled) goals from step t on: one step, or up to n_step with eq. 5's switches between
+  Target r;
+  r.next_bg = bg;  // eq. 5, "otherwise" branch; the goal-fixed GC-MDP always keeps it
+  const bool two = spec_.twoGoals();
+  int k = t;
+  for (int m = 1;; ++m, ++k) {
+    const auto path = ep.path(k);
+    const auto next_obs = ep.obs.col(k + 1);
+    r.ret += r.discount * xgcReward(env_, path, next_obs, r.next_bg);
+    r.discount *= her_.gamma;
+    // an absorbing s_{k+1} earns nothing after this step, under any goal: the target is the rewards alone
+    r.terminal = xgcTerminal(env_, path, next_obs, fg) || (her_.absorbing_terminal && ep.absorbingAfter(k));
+    const bool switched = two && !r.terminal && env_.reached(path, r.next_bg);
+    if (r.terminal || m >= her_.n_step || k + 1 == ep.length()) {
+      r.replan = switched;  // its bg' comes from the batched planner call of sample()
+      break;
+    }
+    if (switched) r.next_bg = planner_.firstGoals(ep.ag.col(k + 1), fg).col(0);
+  }
+  r.next_step = k + 1;
+  return r;
+}
+
+void EpisodeBuffer::replan(const std::vector<Eigen::Index>& which, SampledGoals& sg) const {
+  if (which.empty()) return;
+  // eq. 5: bg_{t+1} = plan(s_{t+1}, fg)[0], all queries of the batch in one call
+  const Eigen::Index g = env_.goalDim();
+  Matrix from(g, static_cast<Eigen::Index>(which.size())), finals(g, from.cols());
+  for (std::size_t k = 0; k < which.size(); ++k) {
+    from.col(static_cast<Eigen::Index>(k)) = episodes_[sg.episode[which[k]]].ag.col(sg.next_step[which[k]]);
+    finals.col(static_cast<Eigen::Index>(k)) = sg.fg.col(which[k]);
+  }
+  const Matrix first = planner_.firstGoals(from, finals);
+  for (std::size_t k = 0; k < which.size(); ++k) {
+    const Eigen::Index i = which[k];
+    sg.next_bg.col(i) = first.col(static_cast<Eigen::Index>(k));
+    const Episode& ep = episodes_[sg.episode[i]];
+    const Vector motion = ep.ag.col(sg.next_step[i]) - ep.ag.col(sg.next_step[i] - 1);
+    sg.behind += goalBehind(sg.next_bg.col(i) - ep.ag.col(sg.next_step[i]), motion);
+  }
+  sg.planner_queries = static_cast<int>(which.size());
+}
+
 SacBatch EpisodeBuffer::sample(int n, const InputBuilder& inputs, Rng& rng, SampledGoals* out) const {
   if (transitions_ == 0) throw std::logic_error("sampling an empty replay buffer: collect episodes first (raise learning start)");
   const Eigen::Index g = env_.goalDim();
@@ -89,92 +143,42 @@ SacBatch EpisodeBuffer::sample(int n, const InputBuilder& inputs, Rng& rng, Samp
   sg.next_bg.resize(g, n);
   sg.episode.resize(n);
   sg.step.resize(n);
+  sg.next_step.resize(n);
   sg.relabelled.resize(n);
   SacBatch b;
   b.action.resize(env_.actionDim(), n);
   b.reward.resize(n);
   b.terminal.resize(n);
   if (her_.n_step > 1) b.discount.resize(n);
-  sg.next_step.resize(n);
   const bool clip = her_.clip_final && spec_.twoGoals() && env_.goalsTerminal();
   if (clip) b.target_max = Vector::Constant(n, std::numeric_limits<float>::infinity());
   std::vector<Eigen::Index> need_plan;
-
-  const bool two = spec_.twoGoals();
   for (int i = 0; i < n; ++i) {
-    std::size_t e = 0;
-    int t = 0;
-    if (her_.episode_first) {  // the paper's Alg. 2: an episode, then a step of it
-      e = static_cast<std::size_t>(rng.uniformInt(0, static_cast<long>(episodes_.size()) - 1));
-      t = static_cast<int>(rng.uniformInt(0, episodes_[e].length() - 1));
-    } else {
-      const long flat = static_cast<long>(rng.uniformInt(0, transitions_ - 1));
-      e = static_cast<std::size_t>(std::upper_bound(cumulative_.begin(), cumulative_.end(), flat) - cumulative_.begin());
-      t = static_cast<int>(flat - (e == 0 ? 0 : cumulative_[e - 1]));
-    }
+    const auto [e, t] = draw(rng);
     const Episode& ep = episodes_[e];
-    const int tmax = ep.length();  // index of the last state
-    Vector bg = ep.bg.col(t), fg = two ? Vector(ep.fg.col(t)) : bg;
-    const bool relabel = spec_.relabel(ep.ag, t, her_, rng, bg, fg);
-    // rewards of the (relabelled) goals from step t on: one step, or up to n_step with eq. 5's switches between
-    Vector bgk = bg;  // eq. 5, "otherwise" branch; the goal-fixed GC-MDP always keeps it
-    int k = t;
-    float ret = 0.f, disc = 1.f;
-    bool term = false, switch_last = false;
-    for (int m = 1;; ++m, ++k) {
-      const auto path = ep.path(k);
-      const auto next_obs = ep.obs.col(k + 1);
-      ret += disc * xgcReward(env_, path, next_obs, bgk);
-      disc *= her_.gamma;
-      // an absorbing s_{k+1} earns nothing after this step, under any goal: the target is the rewards alone
-      term = xgcTerminal(env_, path, next_obs, fg) || (her_.absorbing_terminal && ep.absorbingAfter(k));
-      const bool switched = two && !term && env_.reached(path, bgk);
-      if (term || m >= her_.n_step || k + 1 == tmax) {
-        switch_last = switched;  // its bg' comes from the batched planner call below
-        break;
-      }
-      if (switched) bgk = planner_.firstGoals(ep.ag.col(k + 1), fg).col(0);
-    }
-    b.reward[i] = ret;
-    b.terminal[i] = term ? 1.f : 0.f;
-    if (her_.n_step > 1) b.discount[i] = disc;
+    Vector bg = ep.bg.col(t), fg = spec_.twoGoals() ? Vector(ep.fg.col(t)) : bg;
+    sg.relabelled[i] = spec_.relabel(ep.ag, t, her_, rng, bg, fg);
+    const Target r = target(ep, t, bg, fg);
+    b.reward[i] = r.ret;
+    b.terminal[i] = r.terminal ? 1.f : 0.f;
+    if (her_.n_step > 1) b.discount[i] = r.discount;
     if (clip && bg == fg) b.target_max[i] = 1.f;
+    b.action.col(i) = ep.actions.col(t);
     sg.bg.col(i) = bg;
     sg.fg.col(i) = fg;
-    sg.next_bg.col(i) = bgk;
-    sg.next_step[i] = k + 1;
-    if (switch_last) need_plan.push_back(i);
-    b.action.col(i) = ep.actions.col(t);
+    sg.next_bg.col(i) = r.next_bg;
     sg.episode[i] = static_cast<int>(e);
     sg.step[i] = t;
-    sg.relabelled[i] = relabel;
+    sg.next_step[i] = r.next_step;
+    if (r.replan) need_plan.push_back(i);
   }
-
-  if (!need_plan.empty()) {  // eq. 5: bg_{t+1} = plan(s_{t+1}, fg)[0], all queries of the batch in one call
-    Matrix from(g, static_cast<Eigen::Index>(need_plan.size())), finals(g, from.cols());
-    for (std::size_t k = 0; k < need_plan.size(); ++k) {
-      const Eigen::Index i = need_plan[k];
-      from.col(static_cast<Eigen::Index>(k)) = episodes_[sg.episode[i]].ag.col(sg.next_step[i]);
-      finals.col(static_cast<Eigen::Index>(k)) = sg.fg.col(i);
-    }
-    const Matrix first = planner_.firstGoals(from, finals);
-    for (std::size_t k = 0; k < need_plan.size(); ++k) {
-      const Eigen::Index i = need_plan[k];
-      sg.next_bg.col(i) = first.col(static_cast<Eigen::Index>(k));
-      const Episode& ep = episodes_[sg.episode[i]];
-      const Vector motion = ep.ag.col(sg.next_step[i]) - ep.ag.col(sg.next_step[i] - 1);
-      sg.behind += goalBehind(sg.next_bg.col(i) - ep.ag.col(sg.next_step[i]), motion);
-    }
-    sg.planner_queries = static_cast<int>(need_plan.size());
-  }
-
+  replan(need_plan, sg);
   b.input.resize(inputs.dim(), n);
   b.next_input.resize(inputs.dim(), n);
   for (int i = 0; i < n; ++i) {
     const Episode& ep = episodes_[sg.episode[i]];
-    const int t = sg.step[i];
+    const int t = sg.step[i], s = sg.next_step[i];
     inputs.build(ep.obs.col(t), ep.ag.col(t), sg.bg.col(i), sg.fg.col(i), b.input.col(i));
-    const int s = sg.next_step[i];
     inputs.build(ep.obs.col(s), ep.ag.col(s), sg.next_bg.col(i), sg.fg.col(i), b.next_input.col(i));
   }
   if (out != nullptr) *out = std::move(sg);

@@ -1,5 +1,6 @@
 #pragma once
 #include <deque>
+#include <utility>
 #include <vector>
 
 #include "gcp_core/agent/agent_spec.h"
@@ -74,6 +75,20 @@ class EpisodeBuffer {
   SacBatch sample(int batch_size, const InputBuilder& inputs, Rng& rng, SampledGoals* goals = nullptr) const;
 
  private:
+  /// The TD target of one sampled transition: the (n-step) reward sum, its discount, whether it ends, the state and
+  /// bg it bootstraps from, and whether that bg' still needs the planner (bg reached on the last step).
+  struct Target {
+    float ret = 0.f, discount = 1.f;
+    bool terminal = false, replan = false;
+    Vector next_bg;
+    int next_step = 0;
+  };
+  /// A stored transition (episode, step): uniformly over transitions, or an episode first (her.sampling).
+  std::pair<std::size_t, int> draw(Rng& rng) const;
+  Target target(const Episode& ep, int t, const Vector& bg, const Vector& fg) const;
+  /// bg' of the transitions `which` from one batched planner call.
+  void replan(const std::vector<Eigen::Index>& which, SampledGoals& sg) const;
+
   long capacity_;
   const Env& env_;
   const Planner& planner_;
