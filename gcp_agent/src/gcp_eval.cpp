@@ -20,6 +20,32 @@ std::string vec(const Eigen::Ref<const core::Vector>& v) {
   for (Eigen::Index i = 0; i < v.size(); ++i) s << (i ? " " : "") << v[i];
   return s.str();
 }
+
+/// trajectories.csv (every step: observation, conditioning goals, action, min Q) and one line per case on stdout.
+void writeTrajectories(const std::filesystem::path& path, const core::Env& env, const std::vector<core::EvalCase>& cases, int per_case,
+                       const std::vector<core::EpisodeOutcome>& outcomes) {
+  std::ofstream traj(path);
+  traj << "case,episode,step,obs,bg,fg,action,q\n";
+  const int od = env.obsDim(), gd = env.goalDim(), ad = env.actionDim();
+  for (std::size_t i = 0; i < outcomes.size(); ++i) {
+    const auto& o = outcomes[i];
+    const std::size_t ci = i / per_case;
+    const int ep = static_cast<int>(i % per_case);
+    for (Eigen::Index k = 0; k < o.trajectory.cols(); ++k) {
+      const auto c = o.trajectory.col(k);
+      traj << ci << "," << ep << "," << k << "," << vec(c.head(od)) << "," << vec(c.segment(od, gd)) << "," << vec(c.segment(od + gd, gd))
+           << "," << vec(c.segment(od + 2 * gd, ad)) << "," << c[od + 2 * gd + ad] << "\n";
+    }
+    if (per_case == 1)
+      std::cout << "case " << ci << ": goal (" << vec(cases[ci].goal) << ") " << (o.success ? "reached" : "missed") << " in " << o.steps
+                << " steps, return " << o.ret << "\n";
+    else if (ep + 1 == per_case) {  // one line per case: how many of its episodes reached the goal
+      int reached = 0;
+      for (int k = 0; k < per_case; ++k) reached += outcomes[i - k].success ? 1 : 0;
+      std::cout << "case " << ci << ": goal (" << vec(cases[ci].goal) << ") reached in " << reached << " of " << per_case << " episodes\n";
+    }
+  }
+}
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -63,27 +89,7 @@ int main(int argc, char** argv) {
     const core::EvalSummary s =
         core::evaluate(env, *loaded.policy, cases, per_case, rng, deterministic, &outcomes, true);
     core::writeResults((out / "results.csv").string(), cases, per_case, outcomes);
-    std::ofstream traj(out / "trajectories.csv");
-    traj << "case,episode,step,obs,bg,fg,action,q\n";
-    const int od = env.obsDim(), gd = env.goalDim(), ad = env.actionDim();
-    for (std::size_t i = 0; i < outcomes.size(); ++i) {
-      const auto& o = outcomes[i];
-      const std::size_t ci = i / per_case;
-      const int ep = static_cast<int>(i % per_case);
-      for (Eigen::Index k = 0; k < o.trajectory.cols(); ++k) {
-        const auto c = o.trajectory.col(k);
-        traj << ci << "," << ep << "," << k << "," << vec(c.head(od)) << "," << vec(c.segment(od, gd)) << "," << vec(c.segment(od + gd, gd))
-             << "," << vec(c.segment(od + 2 * gd, ad)) << "," << c[od + 2 * gd + ad] << "\n";
-      }
-      if (per_case == 1)
-        std::cout << "case " << ci << ": goal (" << vec(cases[ci].goal) << ") " << (o.success ? "reached" : "missed") << " in " << o.steps
-                  << " steps, return " << o.ret << "\n";
-      else if (ep + 1 == per_case) {  // one line per case: how many of its episodes reached the goal
-        int reached = 0;
-        for (int k = 0; k < per_case; ++k) reached += outcomes[i - k].success ? 1 : 0;
-        std::cout << "case " << ci << ": goal (" << vec(cases[ci].goal) << ") reached in " << reached << " of " << per_case << " episodes\n";
-      }
-    }
+    writeTrajectories(out / "trajectories.csv", env, cases, per_case, outcomes);
     std::cout << "checkpoint: " << ckpt << " (step " << step << ")\n";
     std::cout << "policy: " << (deterministic ? "deterministic (tanh of the mean)" : "stochastic (sampled actions)") << ", " << per_case
               << " episode" << (per_case == 1 ? "" : "s") << " per case\n";

@@ -220,37 +220,64 @@ struct Access {
   Vector via;
   double score() const { return len + kOffGraphCost * off; }
 };
+
+/// How a query point joins the graph: the nearest point of each edge it sees (if it sees one), and the cheapest
+/// access to each node, straight or along an edge it sees.
+struct Joins {
+  std::vector<Vector> on_edge;
+  std::vector<bool> sees_edge;
+  std::vector<Access> node;
+};
+
+Joins joinsOf(const GridMap& map, const Matrix& nodes, const std::vector<std::pair<int, int>>& edges, const Vector& p) {
+  Joins j;
+  j.on_edge.resize(edges.size());
+  j.sees_edge.resize(edges.size());
+  j.node.resize(static_cast<std::size_t>(nodes.cols()));
+  auto offer = [](Access& acc, double len, double off, const Vector& via) {
+    if (len + kOffGraphCost * off < acc.score()) acc = Access{len, off, via};
+  };
+  for (Eigen::Index i = 0; i < nodes.cols(); ++i) {
+    const Vector node = nodes.col(i);
+    if (map.segmentFree(p[0], p[1], node[0], node[1])) offer(j.node[i], (node - p).norm(), (node - p).norm(), node);
+  }
+  for (std::size_t e = 0; e < edges.size(); ++e) {
+    const auto [a, b] = edges[e];
+    j.sees_edge[e] = nearestVisibleOnEdge(map, p, nodes.col(a), nodes.col(b), &j.on_edge[e]);
+    if (!j.sees_edge[e]) continue;
+    for (const int end : {a, b}) {
+      const Vector node = nodes.col(end);
+      offer(j.node[end], (j.on_edge[e] - p).norm() + (node - j.on_edge[e]).norm(), (j.on_edge[e] - p).norm(), j.on_edge[e]);
+    }
+  }
+  return j;
+}
+
+/// The cheapest route through the graph: join at node i, the shortest graph path to node j, leave there.
+struct Through {
+  double len = kInf, off = 0;
+  int i = -1, j = -1;
+};
+
+Through throughGraph(const Joins& s, const Joins& g, const std::vector<double>& dist) {
+  const int n = static_cast<int>(s.node.size());
+  Through best;
+  for (int i = 0; i < n; ++i) {
+    if (s.node[i].len == kInf) continue;
+    for (int j = 0; j < n; ++j) {
+      if (g.node[j].len == kInf || dist[i * n + j] == kInf) continue;
+      const double len = s.node[i].len + dist[i * n + j] + g.node[j].len, off = s.node[i].off + g.node[j].off;
+      if (len + kOffGraphCost * off < best.len + kOffGraphCost * best.off) best = Through{len, off, i, j};
+    }
+  }
+  return best;
+}
 }  // namespace
 
 Matrix GraphPlanner::routeByEdges(const Eigen::Ref<const Vector>& from_ref, const Eigen::Ref<const Vector>& goal_ref,
                                   std::string* why) const {
   const Vector from = from_ref, goal = goal_ref;
-  const int n = static_cast<int>(nodes_.cols());
-  const std::size_t m = edges_.size();
-  // where the start and the goal see each edge (nearest visible point), if they do
-  std::vector<Vector> js(m), jg(m);
-  std::vector<bool> hs(m), hg(m);
-  std::vector<Access> as(n), ag(n);
-  auto offer = [](Access& acc, double len, double off, const Vector& via) {
-    if (len + kOffGraphCost * off < acc.score()) acc = Access{len, off, via};
-  };
-  for (int i = 0; i < n; ++i) {
-    const Vector node = nodes_.col(i);
-    if (map_.segmentFree(from[0], from[1], node[0], node[1])) offer(as[i], (node - from).norm(), (node - from).norm(), node);
-    if (map_.segmentFree(goal[0], goal[1], node[0], node[1])) offer(ag[i], (node - goal).norm(), (node - goal).norm(), node);
-  }
-  for (std::size_t e = 0; e < m; ++e) {
-    const auto [a, b] = edges_[e];
-    const Vector na = nodes_.col(a), nb = nodes_.col(b);
-    hs[e] = nearestVisibleOnEdge(map_, from, na, nb, &js[e]);
-    hg[e] = nearestVisibleOnEdge(map_, goal, na, nb, &jg[e]);
-    for (const int end : {a, b}) {
-      const Vector node = nodes_.col(end);
-      if (hs[e]) offer(as[end], (js[e] - from).norm() + (node - js[e]).norm(), (js[e] - from).norm(), js[e]);
-      if (hg[e]) offer(ag[end], (jg[e] - goal).norm() + (node - jg[e]).norm(), (jg[e] - goal).norm(), jg[e]);
-    }
-  }
-
+  const Joins s = joinsOf(map_, nodes_, edges_, from), g = joinsOf(map_, nodes_, edges_, goal);
   // the best of: directly; along one edge (joining and leaving it); through the graph between two nodes
   double best = kInf;
   Matrix poly;
@@ -264,45 +291,28 @@ Matrix GraphPlanner::routeByEdges(const Eigen::Ref<const Vector>& from_ref, cons
     const double d = (goal - from).norm();
     consider(d, d, [&] { return (Matrix(2, 2) << from, goal).finished(); });
   }
-  for (std::size_t e = 0; e < m; ++e) {
-    if (!hs[e] || !hg[e]) continue;
-    const double off = (js[e] - from).norm() + (goal - jg[e]).norm();
-    consider(off + (jg[e] - js[e]).norm(), off, [&] { return (Matrix(2, 4) << from, js[e], jg[e], goal).finished(); });
+  for (std::size_t e = 0; e < edges_.size(); ++e) {
+    if (!s.sees_edge[e] || !g.sees_edge[e]) continue;
+    const double off = (s.on_edge[e] - from).norm() + (goal - g.on_edge[e]).norm();
+    consider(off + (g.on_edge[e] - s.on_edge[e]).norm(), off, [&] { return (Matrix(2, 4) << from, s.on_edge[e], g.on_edge[e], goal).finished(); });
   }
-  int bi = -1, bj = -1;
-  double graph_len = kInf, graph_off = 0;
-  for (int i = 0; i < n; ++i) {
-    if (as[i].len == kInf) continue;
-    for (int j = 0; j < n; ++j) {
-      if (ag[j].len == kInf || dist_[i * n + j] == kInf) continue;
-      const double len = as[i].len + dist_[i * n + j] + ag[j].len, off = as[i].off + ag[j].off;
-      if (len + kOffGraphCost * off < graph_len + kOffGraphCost * graph_off) {
-        graph_len = len;
-        graph_off = off;
-        bi = i;
-        bj = j;
-      }
-    }
-  }
-  if (bi >= 0)
-    consider(graph_len, graph_off, [&] {
-      const std::vector<int> hops = graphHops(bi, bj);
+  const Through t = throughGraph(s, g, dist_);
+  if (t.i >= 0)
+    consider(t.len, t.off, [&] {
+      const std::vector<int> hops = graphHops(t.i, t.j);
       Matrix p(2, static_cast<Eigen::Index>(hops.size() + 4));
       Eigen::Index c = 0;
       p.col(c++) = from;
-      p.col(c++) = as[bi].via;
+      p.col(c++) = s.node[t.i].via;
       for (const int h : hops) p.col(c++) = nodes_.col(h);
-      p.col(c++) = ag[bj].via;
+      p.col(c++) = g.node[t.j].via;
       p.col(c++) = goal;
       return p;
     });
-  if (poly.cols() == 0) {
-    if (why != nullptr) {
-      const bool start_sees = std::any_of(as.begin(), as.end(), [](const Access& a) { return a.len < kInf; });
-      *why = std::string("no route on the expert graph: no wall-free segment joins the ") +
-             (start_sees ? "goal " + formatPoint(goal) : "start " + formatPoint(from)) + " to a node or an edge";
-    }
-    return Matrix();
+  if (poly.cols() == 0 && why != nullptr) {
+    const bool start_sees = std::any_of(s.node.begin(), s.node.end(), [](const Access& a) { return a.len < kInf; });
+    *why = std::string("no route on the expert graph: no wall-free segment joins the ") +
+           (start_sees ? "goal " + formatPoint(goal) : "start " + formatPoint(from)) + " to a node or an edge";
   }
   return poly;
 }

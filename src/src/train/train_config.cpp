@@ -112,86 +112,107 @@ TrainConfig parse(const YAML::Node& n) {
 
 }  // namespace
 
+namespace {
+using C = TrainConfig;
+
+/// The run's budget and bookkeeping.
+std::vector<TrainParam> runParams() {
+  return {
+      field<std::string>("env", "environment name (a YAML under config/envs)", [](C& c) -> std::string& { return c.env; }),
+      field<std::string>("agent", "sac_her | sac_her_seq | gcp_final | gcp<N>, GCP names + _no_bg_her / _no_fg_her",
+                         [](C& c) -> std::string& { return c.agent; },
+                         [](const std::string& a) {
+                           AgentSpec::parse(a);  // throws, listing the valid names
+                           return std::string();
+                         }),
+      field<std::uint64_t>("seed", "random seed", [](C& c) -> std::uint64_t& { return c.seed; }),
+      field<long>("steps", "environment steps", [](C& c) -> long& { return c.steps; }, atLeast(1L, "steps must be >= 1")),
+      field<long>("random_steps", "uniform random actions first; updates start after them", [](C& c) -> long& { return c.random_steps; },
+                  atLeast(0L, "random_steps must be >= 0")),
+      field<long>("eval_every", "evaluation period in environment steps", [](C& c) -> long& { return c.eval_every; },
+                  atLeast(1L, "eval_every must be >= 1")),
+      field<int>("eval_episodes", "episodes per evaluation case (the paper: 10)", [](C& c) -> int& { return c.eval_episodes; },
+                 atLeast(1, "eval_episodes must be >= 1")),
+      field<long>("buffer_capacity", "replay capacity in transitions", [](C& c) -> long& { return c.buffer_capacity; },
+                  atLeast(1L, "buffer_capacity must be >= 1")),
+      field<int>("updates_per_step", "gradient updates per environment step", [](C& c) -> int& { return c.updates_per_step; }),
+      field<int>("threads", "Eigen threads for the network maths", [](C& c) -> int& { return c.threads; }, atLeast(1, "threads must be >= 1")),
+      field<double>("progress_seconds", "period of the progress line", [](C& c) -> double& { return c.progress_seconds; }),
+  };
+}
+
+/// Replay and the learning target: HER, the networks' inputs, the target rules of issue 10.
+std::vector<TrainParam> targetParams() {
+  std::vector<TrainParam> t;
+  TrainParam mode;
+  mode.key = "her.mode";
+  mode.doc = "both | bg_only | fg_only | none: which goals two-goal HER relabels";
+  mode.read = [](C& c, const YAML::Node& v) {
+    const HerConfig h = HerConfig::parse(as<std::string>(v, "config.her.mode"), c.her.relabel_prob);
+    c.her.relabel_bg = h.relabel_bg;
+    c.her.relabel_fg = h.relabel_fg;
+  };
+  mode.write = [](const C& c) { return YAML::Node(c.her.mode()); };
+  t.push_back(mode);
+  t.push_back(field<float>("her.relabel_prob", "probability that a sampled transition is relabelled", [](C& c) -> float& { return c.her.relabel_prob; },
+                           [](const float& p) { return p >= 0.f && p <= 1.f ? std::string() : "her.relabel_prob must be in [0, 1]"; }));
+  TrainParam sampling;
+  sampling.key = "her.sampling";
+  sampling.doc = "transitions (uniform over stored steps) | episodes (an episode, then a step: the paper's Alg. 2)";
+  sampling.read = [](C& c, const YAML::Node& v) {
+    const std::string s = as<std::string>(v, "config.her.sampling");
+    if (s != "transitions" && s != "episodes")
+      throw UsageError("her.sampling must be 'transitions' (uniform over stored steps) or 'episodes' (an episode, then a step: "
+                       "the paper's Alg. 2), got '" + s + "'");
+    c.her.episode_first = s == "episodes";
+  };
+  sampling.write = [](const C& c) { return YAML::Node(c.her.sampling()); };
+  t.push_back(sampling);
+  t.push_back(field<bool>("her.clip_final", "clip the TD target to 1 where bg = fg (goal-terminal environments; ours)",
+                          [](C& c) -> bool& { return c.her.clip_final; }));
+  t.push_back(field<bool>("goal_deltas", "absolute-goal environments also feed bg - ag and fg - ag (ours; false: the paper's input)",
+                          [](C& c) -> bool& { return c.goal_deltas; }));
+  t.push_back(field<bool>("absorbing_terminal", "end the TD target at absorbing states, a stuck Dubins car (ours)",
+                          [](C& c) -> bool& { return c.her.absorbing_terminal; }));
+  t.push_back(field<int>("n_step", "steps per TD target (1: the paper's one-step targets)", [](C& c) -> int& { return c.her.n_step; },
+                         [](const int& n) {
+                           return n >= 1 && n <= 1000 ? std::string()
+                                                      : "n_step must be from 1 (one-step targets, the paper's) to 1000, got " + std::to_string(n);
+                         }));
+  return t;
+}
+
+/// SAC's hyper-parameters (paper Table 5; the environment YAMLs' sac sections).
+std::vector<TrainParam> sacParams() {
+  std::vector<TrainParam> t;
+  t.push_back(field<std::vector<int>>("sac.hidden", "hidden layer sizes of actor and critics", [](C& c) -> std::vector<int>& { return c.sac.hidden; },
+                                      [](const std::vector<int>& h) {
+                                        for (int x : h)
+                                          if (x < 1) return std::string("config.sac.hidden sizes must be >= 1");
+                                        return std::string();
+                                      }));
+  t.push_back(field<float>("sac.gamma", "discount factor", [](C& c) -> float& { return c.sac.gamma; },
+                           [](const float& g) { return g > 0 && g < 1 ? std::string() : "sac.gamma must be in (0, 1)"; }));
+  t.push_back(field<float>("sac.actor_lr", "policy learning rate", [](C& c) -> float& { return c.sac.actor_lr; }));
+  t.push_back(field<float>("sac.critic_lr", "Q learning rate", [](C& c) -> float& { return c.sac.critic_lr; }));
+  t.push_back(field<float>("sac.alpha_lr", "temperature learning rate", [](C& c) -> float& { return c.sac.alpha_lr; }));
+  t.push_back(field<float>("sac.tau", "Polyak factor of the target critics", [](C& c) -> float& { return c.sac.tau; }));
+  t.push_back(field<int>("sac.batch_size", "transitions per gradient update", [](C& c) -> int& { return c.sac.batch_size; },
+                         atLeast(1, "sac.batch_size must be >= 1")));
+  t.push_back(field<float>("sac.init_alpha", "initial temperature", [](C& c) -> float& { return c.sac.init_alpha; }));
+  t.push_back(field<float>("sac.log_std_min", "lower bound of the policy's log standard deviation", [](C& c) -> float& { return c.sac.log_std_min; }));
+  t.push_back(field<float>("sac.log_std_max", "upper bound of the policy's log standard deviation", [](C& c) -> float& { return c.sac.log_std_max; }));
+  t.push_back(field<bool>("sac.auto_alpha", "learn the temperature towards the target entropy", [](C& c) -> bool& { return c.sac.auto_alpha; }));
+  t.push_back(field<float>("sac.target_entropy_per_dim", "target entropy per action dimension (-1: SAC's -dim(A))",
+                           [](C& c) -> float& { return c.sac.target_entropy_per_dim; }));
+  return t;
+}
+}  // namespace
+
 const std::vector<TrainParam>& trainParams() {
-  using C = TrainConfig;
   static const std::vector<TrainParam> table = [] {
-    std::vector<TrainParam> t{
-        field<std::string>("env", "environment name (a YAML under config/envs)", [](C& c) -> std::string& { return c.env; }),
-        field<std::string>("agent", "sac_her | sac_her_seq | gcp_final | gcp<N>, GCP names + _no_bg_her / _no_fg_her",
-                           [](C& c) -> std::string& { return c.agent; },
-                           [](const std::string& a) {
-                             AgentSpec::parse(a);  // throws, listing the valid names
-                             return std::string();
-                           }),
-        field<std::uint64_t>("seed", "random seed", [](C& c) -> std::uint64_t& { return c.seed; }),
-        field<long>("steps", "environment steps", [](C& c) -> long& { return c.steps; }, atLeast(1L, "steps must be >= 1")),
-        field<long>("random_steps", "uniform random actions first; updates start after them", [](C& c) -> long& { return c.random_steps; },
-                    atLeast(0L, "random_steps must be >= 0")),
-        field<long>("eval_every", "evaluation period in environment steps", [](C& c) -> long& { return c.eval_every; },
-                    atLeast(1L, "eval_every must be >= 1")),
-        field<int>("eval_episodes", "episodes per evaluation case (the paper: 10)", [](C& c) -> int& { return c.eval_episodes; },
-                   atLeast(1, "eval_episodes must be >= 1")),
-        field<long>("buffer_capacity", "replay capacity in transitions", [](C& c) -> long& { return c.buffer_capacity; },
-                    atLeast(1L, "buffer_capacity must be >= 1")),
-        field<int>("updates_per_step", "gradient updates per environment step", [](C& c) -> int& { return c.updates_per_step; }),
-        field<int>("threads", "Eigen threads for the network maths", [](C& c) -> int& { return c.threads; }, atLeast(1, "threads must be >= 1")),
-        field<double>("progress_seconds", "period of the progress line", [](C& c) -> double& { return c.progress_seconds; }),
-    };
-    TrainParam mode;
-    mode.key = "her.mode";
-    mode.doc = "both | bg_only | fg_only | none: which goals two-goal HER relabels";
-    mode.read = [](C& c, const YAML::Node& v) {
-      const HerConfig h = HerConfig::parse(as<std::string>(v, "config.her.mode"), c.her.relabel_prob);
-      c.her.relabel_bg = h.relabel_bg;
-      c.her.relabel_fg = h.relabel_fg;
-    };
-    mode.write = [](const C& c) { return YAML::Node(c.her.mode()); };
-    t.push_back(mode);
-    t.push_back(field<float>("her.relabel_prob", "probability that a sampled transition is relabelled", [](C& c) -> float& { return c.her.relabel_prob; },
-                             [](const float& p) { return p >= 0.f && p <= 1.f ? std::string() : "her.relabel_prob must be in [0, 1]"; }));
-    TrainParam sampling;
-    sampling.key = "her.sampling";
-    sampling.doc = "transitions (uniform over stored steps) | episodes (an episode, then a step: the paper's Alg. 2)";
-    sampling.read = [](C& c, const YAML::Node& v) {
-      const std::string s = as<std::string>(v, "config.her.sampling");
-      if (s != "transitions" && s != "episodes")
-        throw UsageError("her.sampling must be 'transitions' (uniform over stored steps) or 'episodes' (an episode, then a step: "
-                         "the paper's Alg. 2), got '" + s + "'");
-      c.her.episode_first = s == "episodes";
-    };
-    sampling.write = [](const C& c) { return YAML::Node(c.her.sampling()); };
-    t.push_back(sampling);
-    t.push_back(field<bool>("her.clip_final", "clip the TD target to 1 where bg = fg (goal-terminal environments; ours)",
-                            [](C& c) -> bool& { return c.her.clip_final; }));
-    t.push_back(field<bool>("goal_deltas", "absolute-goal environments also feed bg - ag and fg - ag (ours; false: the paper's input)",
-                            [](C& c) -> bool& { return c.goal_deltas; }));
-    t.push_back(field<bool>("absorbing_terminal", "end the TD target at absorbing states, a stuck Dubins car (ours)",
-                            [](C& c) -> bool& { return c.her.absorbing_terminal; }));
-    t.push_back(field<int>("n_step", "steps per TD target (1: the paper's one-step targets)", [](C& c) -> int& { return c.her.n_step; },
-                           [](const int& n) {
-                             return n >= 1 && n <= 1000 ? std::string()
-                                                        : "n_step must be from 1 (one-step targets, the paper's) to 1000, got " + std::to_string(n);
-                           }));
-    t.push_back(field<std::vector<int>>("sac.hidden", "hidden layer sizes of actor and critics", [](C& c) -> std::vector<int>& { return c.sac.hidden; },
-                                        [](const std::vector<int>& h) {
-                                          for (int x : h)
-                                            if (x < 1) return std::string("config.sac.hidden sizes must be >= 1");
-                                          return std::string();
-                                        }));
-    t.push_back(field<float>("sac.gamma", "discount factor", [](C& c) -> float& { return c.sac.gamma; },
-                             [](const float& g) { return g > 0 && g < 1 ? std::string() : "sac.gamma must be in (0, 1)"; }));
-    t.push_back(field<float>("sac.actor_lr", "policy learning rate", [](C& c) -> float& { return c.sac.actor_lr; }));
-    t.push_back(field<float>("sac.critic_lr", "Q learning rate", [](C& c) -> float& { return c.sac.critic_lr; }));
-    t.push_back(field<float>("sac.alpha_lr", "temperature learning rate", [](C& c) -> float& { return c.sac.alpha_lr; }));
-    t.push_back(field<float>("sac.tau", "Polyak factor of the target critics", [](C& c) -> float& { return c.sac.tau; }));
-    t.push_back(field<int>("sac.batch_size", "transitions per gradient update", [](C& c) -> int& { return c.sac.batch_size; },
-                           atLeast(1, "sac.batch_size must be >= 1")));
-    t.push_back(field<float>("sac.init_alpha", "initial temperature", [](C& c) -> float& { return c.sac.init_alpha; }));
-    t.push_back(field<float>("sac.log_std_min", "lower bound of the policy's log standard deviation", [](C& c) -> float& { return c.sac.log_std_min; }));
-    t.push_back(field<float>("sac.log_std_max", "upper bound of the policy's log standard deviation", [](C& c) -> float& { return c.sac.log_std_max; }));
-    t.push_back(field<bool>("sac.auto_alpha", "learn the temperature towards the target entropy", [](C& c) -> bool& { return c.sac.auto_alpha; }));
-    t.push_back(field<float>("sac.target_entropy_per_dim", "target entropy per action dimension (-1: SAC's -dim(A))",
-                             [](C& c) -> float& { return c.sac.target_entropy_per_dim; }));
+    std::vector<TrainParam> t = runParams();
+    for (auto part : {targetParams(), sacParams()}) t.insert(t.end(), part.begin(), part.end());
     return t;
   }();
   return table;
