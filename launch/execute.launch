@@ -8,7 +8,7 @@
   <arg name="deterministic" default="true" doc="true: the policy's mean action (to watch it); false: sampled actions, as the paper's evaluation"/>
   <arg name="cases" default="eval_set" doc="CSV of cases with columns start and goal (eval_set: the environment's evaluation set)"/>
   <arg name="planner" default="service" doc="service: plans from planner_node; local: the same planner inside agent_node"/>
-  <arg name="planner_type" default="yaml" doc="yaml: the environment YAML's planner; graph, line or ompl: that planner instead (OMPL settings: the YAML's ompl section)"/>
+  <arg name="planner_type" default="yaml" doc="yaml: the environment YAML's planner; or the name of another planner (the list: rosrun gcp_agent gcp_train --help, flag --planner; OMPL settings: the YAML's ompl section)"/>
   <arg name="out" default="" doc="folder for results.csv, as gcp_eval --out writes it for the same run, cases and seed (empty: none)"/>
   <arg name="record" default="false" doc="write a rosbag of goal_switch, state and action into the run folder"/>
   <arg name="bag" default="auto" doc="rosbag path when record is true (auto: execute.bag in the run folder)"/>

@@ -13,7 +13,7 @@
   <arg name="config" default="none" doc="YAML file of overrides, keys as in config.yaml (what gcp_train reads with its config option)"/>
   <arg name="planner" default="local" doc="local: the planner of the same YAML inside agent_node (fastest: HER asks one batch per update); service: plans from planner_node"/>
   <arg name="transitions" default="false" doc="also write transitions.csv (every stored step) into the run folder"/>
-  <arg name="planner_type" default="yaml" doc="yaml: the environment YAML's planner; graph, line or ompl: that planner instead (OMPL settings: the YAML's ompl section)"/>
+  <arg name="planner_type" default="yaml" doc="yaml: the environment YAML's planner; or the name of another planner (the list: rosrun gcp_agent gcp_train --help, flag --planner; OMPL settings: the YAML's ompl section)"/>
   <arg name="record" default="false" doc="write a rosbag of goal_switch, state and action into the run folder"/>
   <arg name="bag" default="auto" doc="rosbag path when record is true (auto: train.bag in the run folder)"/>
   <arg name="listeners" default="$(eval 1 if arg('record') else 0)" doc="nodes the agent waits for on goal_switch before it starts (the recorder, a test)"/>

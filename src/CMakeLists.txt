@@ -15,33 +15,10 @@ catkin_package(
   CFG_EXTRAS gcp_core-extras.cmake
 )
 
-add_library(gcp_core
-  src/agent/agent_spec.cpp
-  src/agent/goal_tracker.cpp
-  src/agent/policy.cpp
-  src/agent/xgc.cpp
-  src/env/dubins_hallway.cpp
-  src/env/gc_cartpole.cpp
-  src/env/gc_humanoid.cpp
-  src/env/grid_map.cpp
-  src/env/mujoco_sim.cpp
-  src/env/registry.cpp
-  src/env/snake_maze.cpp
-  src/nn/mlp.cpp
-  src/planner/graph_planner.cpp
-  src/planner/line_planner.cpp
-  src/planner/ompl_planner.cpp
-  src/replay/episode_buffer.cpp
-  src/sac/sac.cpp
-  src/tabular/directed_grid.cpp
-  src/train/episode_driver.cpp
-  src/train/evaluator.cpp
-  src/train/run_folder.cpp
-  src/train/run_logs.cpp
-  src/train/train_config.cpp
-  src/train/trainer.cpp
-  src/util/yaml_util.cpp
-)
+# every source under src/ (one folder per subsystem, mirroring include/gcp_core/): a new environment or planner
+# is its .h/.cpp pair and a row of env/registry.cpp's tables, with no list here to edit
+file(GLOB_RECURSE GCP_CORE_SOURCES CONFIGURE_DEPENDS src/*.cpp)
+add_library(gcp_core ${GCP_CORE_SOURCES})
 target_include_directories(gcp_core PUBLIC include)
 target_include_directories(gcp_core SYSTEM PUBLIC ${OMPL_INCLUDE_DIRS})
 target_compile_features(gcp_core PUBLIC cxx_std_17)

@@ -118,17 +118,18 @@ TEST(Registry, TablesBuildEveryShippedEnvironmentAndTheLaunchDocsNameEveryPlanne
     EXPECT_TRUE(env_types.count(type)) << name << " names type " << type << ", which is not in envTypes()";
   }
   EXPECT_EQ(plannerNames(), "graph | line | ompl");
-  // train.launch and execute.launch document ~planner_type with the table's names, in its order
-  std::string names;
-  for (std::size_t i = 0; i < plannerTypes().size(); ++i)
-    names += (i == 0 ? "" : i + 1 == plannerTypes().size() ? " or " : ", ") + plannerTypes()[i].name;
+  // train.launch and execute.launch send the reader of ~planner_type to the list the table generates (gcp_train --help)
+  // rather than keep a copy of it that a new planner would leave stale
   for (const char* launch : {"train.launch", "execute.launch"}) {
     std::ifstream in(std::string(GCP_TEST_SOURCE_DIR) + "/../../launch/" + launch);
     ASSERT_TRUE(in) << launch;
     std::string line, doc;
     while (std::getline(in, line))
       if (line.find("arg name=\"planner_type\"") != std::string::npos) doc = line;
-    EXPECT_NE(doc.find("yaml: the environment YAML's planner; " + names + ": that planner instead"), std::string::npos) << launch << ": " << doc;
+    EXPECT_NE(doc.find("yaml: the environment YAML's planner; or the name of another planner (the list: rosrun gcp_agent gcp_train --help"),
+              std::string::npos)
+        << launch << ": " << doc;
+    for (const auto& p : plannerTypes()) EXPECT_EQ(doc.find(p.name + ","), std::string::npos) << launch << " lists planner names itself: " << doc;
   }
   const YAML::Node dubins = loadEnvConfig("dubins_hallway");
   const auto env = makeEnv(dubins);
