@@ -11,6 +11,7 @@
   <arg name="random_steps" default="yaml" doc="uniform random actions before updates start (yaml: the environment YAML's)"/>
   <arg name="eval_every" default="yaml" doc="evaluation period in steps (yaml: the environment YAML's)"/>
   <arg name="config" default="none" doc="YAML file of overrides, keys as in config.yaml (what gcp_train reads with its config option)"/>
+  <arg name="params" default="none" doc="YAML file of hyper-parameters loaded as the agent's private rosparams (rosparam load: sac: {gamma: 0.99} gives ~sac/gamma), keys as in config.yaml"/>
   <arg name="planner" default="local" doc="local: the planner of the same YAML inside agent_node (fastest: HER asks one batch per update); service: plans from planner_node"/>
   <arg name="transitions" default="false" doc="also write transitions.csv (every stored step) into the run folder"/>
   <arg name="planner_type" default="yaml" doc="yaml: the environment YAML's planner; or the name of another planner (the list: rosrun gcp_agent gcp_train --help, flag --planner; OMPL settings: the YAML's ompl section)"/>
@@ -39,6 +40,7 @@
     <param if="$(eval arg('random_steps') != 'yaml')" name="random_steps" value="$(arg random_steps)"/>
     <param if="$(eval arg('eval_every') != 'yaml')" name="eval_every" value="$(arg eval_every)"/>
     <param if="$(eval arg('config') != 'none')" name="config" value="$(arg config)"/>
+    <rosparam if="$(eval arg('params') != 'none')" command="load" file="$(arg params)"/>
     <param name="planner" value="$(arg planner)"/>
     <param if="$(eval arg('planner_type') != 'yaml')" name="planner_type" value="$(arg planner_type)"/>
     <param name="transitions" value="$(arg transitions)"/>

@@ -18,6 +18,7 @@
 
 #include "gcp_core/env/registry.h"
 #include "gcp_core/train/trainer.h"
+#include "gcp_core/util/yaml_util.h"
 #include "graph_watch.h"
 
 using namespace gcp;
@@ -83,6 +84,9 @@ TEST(Train, TheRosRunIsGcpTrainsRunAndItsBagHoldsEverySwitch) {
   over["steps"] = steps;
   over["random_steps"] = number("random_steps");
   over["eval_every"] = number("eval_every");
+  // what the agent got by <rosparam command="load">, as config.yaml overrides
+  const YAML::Node loaded = core::loadYamlFile(param("params"));
+  for (const auto& kv : loaded) over[kv.first.as<std::string>()] = YAML::Clone(kv.second);
   const fs::path ref = fs::path(out.string() + "_gcp_train");
   fs::remove_all(ref);
   std::ostringstream log;
