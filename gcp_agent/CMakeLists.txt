@@ -29,4 +29,8 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_definitions(gcp_agent_cli_tests PRIVATE GCP_TRAIN="$<TARGET_FILE:gcp_train>" GCP_EVAL="$<TARGET_FILE:gcp_eval>"
                              GCP_PROBE="$<TARGET_FILE:gcp_probe>")
   add_dependencies(gcp_agent_cli_tests gcp_train gcp_eval gcp_probe)
+  # the ROS adapters' message conversions, without a master
+  catkin_add_gtest(gcp_ros_adapter_tests test/test_ros_adapters.cpp)
+  gcp_link(gcp_ros_adapter_tests)
+  target_link_libraries(gcp_ros_adapter_tests gcp_ros_adapters gtest_main)
 endif()

@@ -1,8 +1,5 @@
 #include "reporter.h"
 
-#include <gcp_msgs/GoalSwitch.h>
-#include <gcp_msgs/TrainingStatus.h>
-
 #include <stdexcept>
 
 #include "msg_util.h"
@@ -25,8 +22,7 @@ void Reporter::waitForListeners(int listeners, double seconds) {
   if (listeners > 0) ros::WallDuration(1.0).sleep();  // their subscriptions to state and action settle too
 }
 
-void Reporter::onSwitch(const core::GoalSwitch& sw) {
-  const gcp_msgs::State& s = sim_.last();
+gcp_msgs::GoalSwitch switchMessage(const core::GoalSwitch& sw, const gcp_msgs::State& s) {
   gcp_msgs::GoalSwitch m;
   m.header.stamp = s.header.stamp;
   m.header.frame_id = s.header.frame_id;
@@ -37,7 +33,24 @@ void Reporter::onSwitch(const core::GoalSwitch& sw) {
   m.fg = floats(sw.fg);
   m.plan_left = static_cast<std::uint32_t>(sw.plan_left);
   m.reason = "reached";
-  switch_pub_.publish(m);
+  return m;
+}
+
+gcp_msgs::TrainingStatus statusMessage(const core::TrainProgress& p, std::uint64_t switches, bool done) {
+  gcp_msgs::TrainingStatus st;
+  st.steps = static_cast<std::uint64_t>(p.step);
+  st.steps_per_second = static_cast<float>(p.steps_per_second);
+  st.success_rate = static_cast<float>(p.success_rate);
+  st.critic_loss = p.last_update.critic_loss;
+  st.actor_loss = p.last_update.actor_loss;
+  st.temperature = p.last_update.alpha;  // the temperature after the latest update (0 before the first)
+  st.goal_switches = switches;
+  st.done = done;
+  return st;
+}
+
+void Reporter::onSwitch(const core::GoalSwitch& sw) {
+  switch_pub_.publish(switchMessage(sw, sim_.last()));
   ++switches_;
 }
 
@@ -51,16 +64,8 @@ void Reporter::onStep(const core::TrainProgress& p) {
 }
 
 void Reporter::publish(bool done) {
-  gcp_msgs::TrainingStatus st;
+  gcp_msgs::TrainingStatus st = statusMessage(progress_, switches_, done);
   st.header.stamp = ros::Time::now();
-  st.steps = static_cast<std::uint64_t>(progress_.step);
-  st.steps_per_second = static_cast<float>(progress_.steps_per_second);
-  st.success_rate = static_cast<float>(progress_.success_rate);
-  st.critic_loss = progress_.last_update.critic_loss;
-  st.actor_loss = progress_.last_update.actor_loss;
-  st.temperature = progress_.last_update.alpha;  // the temperature after the latest update (0 before the first)
-  st.goal_switches = switches_;
-  st.done = done;
   status_pub_.publish(st);
 }
 

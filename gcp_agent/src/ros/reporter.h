@@ -1,6 +1,8 @@
 // What agent_node tells the ROS graph: every goal switch on goal_switch, a 1 Hz status on status (latched),
 // and the trainer's progress lines on rosout.
 #pragma once
+#include <gcp_msgs/GoalSwitch.h>
+#include <gcp_msgs/TrainingStatus.h>
 #include <ros/ros.h>
 
 #include <sstream>
@@ -9,6 +11,11 @@
 #include "ros_sim.h"
 
 namespace gcp::agent {
+
+/// The status message of a run's progress (the seam the unit tests use without a master).
+gcp_msgs::TrainingStatus statusMessage(const core::TrainProgress& p, std::uint64_t switches, bool done);
+/// The goal_switch message of a switch caused by state `s`.
+gcp_msgs::GoalSwitch switchMessage(const core::GoalSwitch& sw, const gcp_msgs::State& s);
 
 /// Publishes goal switches and the 1 Hz status of a run.
 class Reporter : public core::TrainObserver {

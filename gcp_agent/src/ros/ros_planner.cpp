@@ -1,8 +1,5 @@
 #include "ros_planner.h"
 
-#include <gcp_msgs/NextGoals.h>
-#include <gcp_msgs/PlanPath.h>
-
 #include <stdexcept>
 
 #include "msg_util.h"
@@ -19,6 +16,26 @@ bool call(ros::ServiceClient& client, Srv& srv, const char* name) {
 }
 }  // namespace
 
+core::PlanResult toPlanResult(const gcp_msgs::PlanPath::Response& res, int goal_dim) {
+  core::PlanResult r;
+  r.ok = res.success;
+  r.message = res.message;
+  if (r.ok && (res.goals.empty() || res.goals.size() % static_cast<std::size_t>(goal_dim) != 0)) {
+    r.ok = false;
+    r.message = "plan_path answered " + std::to_string(res.goals.size()) + " values, not a whole number of " + std::to_string(goal_dim) + "-D goals";
+  }
+  if (r.ok) r.goals = Eigen::Map<const core::Matrix>(res.goals.data(), goal_dim, static_cast<Eigen::Index>(res.goals.size()) / goal_dim);
+  return r;
+}
+
+core::Matrix toFirstGoals(const gcp_msgs::NextGoals::Response& res, Eigen::Index queries, int goal_dim) {
+  if (!res.success) throw std::runtime_error("planner_node refused a batch: " + res.message);
+  if (res.first_goals.size() != static_cast<std::size_t>(queries * goal_dim))
+    throw std::runtime_error("next_goals answered " + std::to_string(res.first_goals.size()) + " values for " + std::to_string(queries) +
+                             " queries");
+  return Eigen::Map<const core::Matrix>(res.first_goals.data(), goal_dim, queries);
+}
+
 RosPlanner::RosPlanner(ros::NodeHandle& nh, int goal_dim)
     : goal_dim_(goal_dim), plan_(nh.serviceClient<gcp_msgs::PlanPath>("plan_path", true)),
       next_(nh.serviceClient<gcp_msgs::NextGoals>("next_goals", true)) {}
@@ -32,11 +49,7 @@ core::PlanResult RosPlanner::plan(const Eigen::Ref<const core::Vector>& from, co
     r.message = "plan_path service call failed (is planner_node running?)";
     return r;
   }
-  r.ok = srv.response.success;
-  r.message = srv.response.message;
-  if (r.ok)
-    r.goals = Eigen::Map<const core::Matrix>(srv.response.goals.data(), goal_dim_, static_cast<Eigen::Index>(srv.response.goals.size()) / goal_dim_);
-  return r;
+  return toPlanResult(srv.response, goal_dim_);
 }
 
 core::Matrix RosPlanner::firstGoals(const core::Matrix& from, const core::Matrix& final_goals) const {
@@ -45,11 +58,7 @@ core::Matrix RosPlanner::firstGoals(const core::Matrix& from, const core::Matrix
   srv.request.achieved_goals = floats(from);
   srv.request.final_goals = floats(final_goals);
   if (!call(next_, srv, "next_goals")) throw std::runtime_error("next_goals service call failed (is planner_node running?)");
-  if (!srv.response.success) throw std::runtime_error("planner_node refused a batch: " + srv.response.message);
-  if (srv.response.first_goals.size() != static_cast<std::size_t>(from.size()))
-    throw std::runtime_error("next_goals answered " + std::to_string(srv.response.first_goals.size()) + " values for " +
-                             std::to_string(from.cols()) + " queries");
-  return Eigen::Map<const core::Matrix>(srv.response.first_goals.data(), goal_dim_, from.cols());
+  return toFirstGoals(srv.response, from.cols(), goal_dim_);
 }
 
 }  // namespace gcp::agent

@@ -1,10 +1,17 @@
 // planner_node as a core Planner: agent_node's plans come from its services plan_path and next_goals.
 #pragma once
+#include <gcp_msgs/NextGoals.h>
+#include <gcp_msgs/PlanPath.h>
 #include <ros/ros.h>
 
 #include "gcp_core/planner/planner.h"
 
 namespace gcp::agent {
+
+/// planner_node's answers as the core's (the seam the unit tests use without a master): a plan, refused or not.
+core::PlanResult toPlanResult(const gcp_msgs::PlanPath::Response& res, int goal_dim);
+/// The first goals of `queries` batched queries; throws std::runtime_error on a refusal or a wrong size.
+core::Matrix toFirstGoals(const gcp_msgs::NextGoals::Response& res, Eigen::Index queries, int goal_dim);
 
 /// A core Planner whose answers come from planner_node's services.
 class RosPlanner : public core::Planner {

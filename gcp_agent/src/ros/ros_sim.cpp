@@ -42,20 +42,33 @@ void RosSim::begin(const core::Vector& action) {
   action_pub_.publish(msg);
 }
 
+core::StepResult toStepResult(const gcp_msgs::State& s, const core::Env& rules) {
+  core::StepResult r;
+  r.obs = vec(s.observation);
+  const Eigen::Index gd = rules.goalDim();
+  if (s.achieved_path.empty() || s.achieved_path.size() % gd != 0)
+    throw std::runtime_error("state " + std::to_string(s.step) + " has an achieved path of " + std::to_string(s.achieved_path.size()) +
+                             " values; expected a multiple of the goal size " + std::to_string(gd));
+  r.achieved_path = Eigen::Map<const core::Matrix>(s.achieved_path.data(), gd, static_cast<Eigen::Index>(s.achieved_path.size()) / gd);
+  r.terminal = s.terminal;
+  r.truncated = s.truncated;
+  r.absorbing = s.absorbing;
+  r.reward = s.reward;
+  return r;
+}
+
+core::EpisodeStart toEpisodeStart(const gcp_msgs::State& s, const core::Env& rules) {
+  if (static_cast<int>(s.observation.size()) != rules.obsDim() || static_cast<int>(s.achieved_goal.size()) != rules.goalDim())
+    throw core::UsageError("sim_node's states have " + std::to_string(s.observation.size()) + "-D observations and " +
+                           std::to_string(s.achieved_goal.size()) + "-D goals; " + rules.name() + " has " +
+                           std::to_string(rules.obsDim()) + " and " + std::to_string(rules.goalDim()) +
+                           ": give sim_node and agent_node the same ~env");
+  return {vec(s.observation), vec(s.achieved_goal), vec(s.env_goal)};
+}
+
 core::StepResult RosSim::finish() {
   last_ = next(last_.episode, last_.step + 1);
-  core::StepResult r;
-  r.obs = vec(last_.observation);
-  const Eigen::Index gd = rules_.goalDim();
-  if (last_.achieved_path.empty() || last_.achieved_path.size() % gd != 0)
-    throw std::runtime_error("state " + std::to_string(last_.step) + " has an achieved path of " + std::to_string(last_.achieved_path.size()) +
-                             " values; expected a multiple of the goal size " + std::to_string(gd));
-  r.achieved_path = Eigen::Map<const core::Matrix>(last_.achieved_path.data(), gd, static_cast<Eigen::Index>(last_.achieved_path.size()) / gd);
-  r.terminal = last_.terminal;
-  r.truncated = last_.truncated;
-  r.absorbing = last_.absorbing;
-  r.reward = last_.reward;
-  return r;
+  return toStepResult(last_, rules_);
 }
 
 core::EpisodeStart RosSim::start(gcp_msgs::Reset::Request req) {
@@ -64,12 +77,7 @@ core::EpisodeStart RosSim::start(gcp_msgs::Reset::Request req) {
   if (!reset_.call(srv)) throw std::runtime_error("sim_node's reset service call failed (is sim_node running?)");
   if (!srv.response.success) throw core::UsageError("sim_node refused the reset: " + srv.response.message);
   last_ = srv.response.state;
-  if (static_cast<int>(last_.observation.size()) != rules_.obsDim() || static_cast<int>(last_.achieved_goal.size()) != rules_.goalDim())
-    throw core::UsageError("sim_node's states have " + std::to_string(last_.observation.size()) + "-D observations and " +
-                           std::to_string(last_.achieved_goal.size()) + "-D goals; " + rules_.name() + " has " +
-                           std::to_string(rules_.obsDim()) + " and " + std::to_string(rules_.goalDim()) +
-                           ": give sim_node and agent_node the same ~env");
-  return {vec(last_.observation), vec(last_.achieved_goal), vec(last_.env_goal)};
+  return toEpisodeStart(last_, rules_);
 }
 
 void RosSim::onState(const gcp_msgs::State& s) {

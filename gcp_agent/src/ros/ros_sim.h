@@ -13,6 +13,13 @@
 
 namespace gcp::agent {
 
+/// A sim_node state as the core's step result (the seam the adapters' unit tests use without a master); throws
+/// std::runtime_error when its achieved path is not a whole number of goals of `rules`.
+core::StepResult toStepResult(const gcp_msgs::State& s, const core::Env& rules);
+/// The first state of an episode; throws core::UsageError when its sizes are not those of `rules` (sim_node runs
+/// another environment).
+core::EpisodeStart toEpisodeStart(const gcp_msgs::State& s, const core::Env& rules);
+
 /// sim_node as a core StepSource: reset over the service, actions and states over the topics (lock-step).
 class RosSim : public core::StepSource {
  public:
