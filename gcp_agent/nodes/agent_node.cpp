@@ -38,15 +38,15 @@
 namespace gcp::agent {
 
 /// A rosparam value as YAML (ints, doubles, booleans, strings and lists of them).
-YAML::Node toYaml(const XmlRpc::XmlRpcValue& v, const std::string& name) {
+YAML::Node toYaml(XmlRpc::XmlRpcValue v, const std::string& name) {  // a copy: XmlRpcValue converts only when non-const
   switch (v.getType()) {
-    case XmlRpc::XmlRpcValue::TypeInt: return YAML::Node(static_cast<int>(const_cast<XmlRpc::XmlRpcValue&>(v)));
-    case XmlRpc::XmlRpcValue::TypeDouble: return YAML::Node(static_cast<double>(const_cast<XmlRpc::XmlRpcValue&>(v)));
-    case XmlRpc::XmlRpcValue::TypeBoolean: return YAML::Node(static_cast<bool>(const_cast<XmlRpc::XmlRpcValue&>(v)));
-    case XmlRpc::XmlRpcValue::TypeString: return YAML::Node(static_cast<std::string>(const_cast<XmlRpc::XmlRpcValue&>(v)));
+    case XmlRpc::XmlRpcValue::TypeInt: return YAML::Node(static_cast<int>(v));
+    case XmlRpc::XmlRpcValue::TypeDouble: return YAML::Node(static_cast<double>(v));
+    case XmlRpc::XmlRpcValue::TypeBoolean: return YAML::Node(static_cast<bool>(v));
+    case XmlRpc::XmlRpcValue::TypeString: return YAML::Node(static_cast<std::string>(v));
     case XmlRpc::XmlRpcValue::TypeArray: {
       YAML::Node seq(YAML::NodeType::Sequence);
-      for (int i = 0; i < v.size(); ++i) seq.push_back(toYaml(const_cast<XmlRpc::XmlRpcValue&>(v)[i], name));
+      for (int i = 0; i < v.size(); ++i) seq.push_back(toYaml(v[i], name));
       return seq;
     }
     default: throw core::UsageError("~" + name + " must be a number, a boolean, a string or a list of them");
