@@ -24,7 +24,7 @@ gcp_add_node(agent_node nodes/agent_node.cpp)
 target_link_libraries(agent_node gcp_ros_adapters)
 
 if(CATKIN_ENABLE_TESTING)
-  catkin_add_gtest(gcp_agent_cli_tests test/test_cli.cpp)
+  catkin_add_gtest(gcp_agent_cli_tests test/test_cli.cpp test/test_resume.cpp)
   target_link_libraries(gcp_agent_cli_tests gtest_main)
   target_compile_definitions(gcp_agent_cli_tests PRIVATE GCP_TRAIN="$<TARGET_FILE:gcp_train>" GCP_EVAL="$<TARGET_FILE:gcp_eval>"
                              GCP_PROBE="$<TARGET_FILE:gcp_probe>")

@@ -1,6 +1,7 @@
 <!-- Train a goal-conditioned policy through the ROS graph: sim_node in lock-step, planner_node, and
      agent_node in train mode, which writes the run folder gcp_train writes (config.yaml, train.csv,
-     eval.csv, checkpoint.bin) and publishes goal_switch and status.
+     eval.csv, checkpoint.bin, best.bin, resume.bin) and publishes goal_switch and status; resume:=true continues
+     a run that was stopped.
      roslaunch gcp_launch train.launch out:=$PWD/runs/ros_gcp2_s0 [seed:=0 steps:=100000 record:=true rviz:=true] -->
 <launch>
   <arg name="out" doc="run folder to write (an absolute path: roslaunch runs nodes in ~/.ros)"/>
@@ -19,6 +20,8 @@
   <arg name="bag" default="auto" doc="rosbag path when record is true (auto: train.bag in the run folder)"/>
   <arg name="listeners" default="$(eval 1 if arg('record') else 0)" doc="nodes the agent waits for on goal_switch before it starts (the recorder, a test)"/>
   <arg name="rviz" default="false" doc="open rviz with the map, agent frame, plan and goal (Debian package rviz)"/>
+  <arg name="resume" default="false" doc="continue the run in out from its resume.bin, as its config.yaml says (after a crash or Ctrl-C)"/>
+  <arg name="force" default="false" doc="replace the run already in out (without it, or resume, such a folder is refused)"/>
   <arg name="required" default="true" doc="end the launch when the agent finishes (false keeps the graph up, as tests need)"/>
 
   <node pkg="gcp_planner" type="planner_node" name="planner" output="log">
@@ -44,6 +47,8 @@
     <param name="planner" value="$(arg planner)"/>
     <param if="$(eval arg('planner_type') != 'yaml')" name="planner_type" value="$(arg planner_type)"/>
     <param name="transitions" value="$(arg transitions)"/>
+    <param name="resume" value="$(arg resume)"/>
+    <param name="force" value="$(arg force)"/>
     <param name="listeners" value="$(arg listeners)"/>
     <param name="linger" value="$(eval not arg('required'))"/>
   </node>

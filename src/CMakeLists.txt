@@ -41,6 +41,7 @@ if(CATKIN_ENABLE_TESTING)
     test/test_config.cpp
     test/test_training.cpp
     test/test_golden.cpp
+    test/test_state_file.cpp
   )
   target_link_libraries(gcp_core_tests gcp_core gtest_main)
   target_compile_definitions(gcp_core_tests PRIVATE GCP_TEST_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/test")

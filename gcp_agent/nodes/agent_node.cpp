@@ -14,6 +14,9 @@
 //   ~her (string)                both | bg_only | fg_only | none (the older name of ~her/mode)
 //   ~config (string)             YAML file of overrides, keys as in config.yaml (gcp_train --config)
 //   ~transitions (bool, false)   also write transitions.csv (every stored step)
+//   ~resume (bool, false)        continue the run in ~out from its resume.bin, as its config.yaml says (the other
+//                                hyper-parameters are not read); sim_node restarts its stream of training starts
+//   ~force (bool, false)         replace the run already in ~out (without it, or ~resume, such a folder is refused)
 //  execute:
 //   ~run (string, required)      run folder (config.yaml, checkpoint.bin) of gcp_train or of mode train
 //   ~episodes (int, 1)           episodes per case
@@ -98,7 +101,13 @@ void train(ros::NodeHandle& nh, ros::NodeHandle& pnh, const std::string& planner
   if (!pnh.getParam("out", run)) throw core::UsageError("~out is required in train mode: the run folder to write");
   pnh.param<std::string>("env", env, "dubins_hallway");
   pnh.param<std::string>("agent", agent, "gcp2");
-  core::TrainConfig cfg = core::TrainConfig::resolve(env, agent, overridesFromParams(pnh));
+  core::RunOptions opt;
+  pnh.param("resume", opt.resume, false);
+  pnh.param("force", opt.overwrite, false);
+  const std::string saved = run + "/config.yaml";
+  if (opt.resume && !std::filesystem::exists(saved)) throw core::UsageError("~resume: " + run + " has no config.yaml; is it a run folder?");
+  core::TrainConfig cfg = opt.resume ? core::TrainConfig::fromYaml(core::loadYamlFile(saved))
+                                     : core::TrainConfig::resolve(env, agent, overridesFromParams(pnh));
   core::selectPlanner(cfg.env_config, planner_type);  // the local planner's type (graph | line | ompl)
   const std::unique_ptr<core::Env> rules = core::makeEnv(cfg.env_config);  // goal reached and failure: the simulator's rules
   RosSim sim(nh, *rules);
@@ -108,7 +117,6 @@ void train(ros::NodeHandle& nh, ros::NodeHandle& pnh, const std::string& planner
            static_cast<unsigned long>(cfg.seed), cfg.steps, run.c_str(), planner.c_str());
   RosLogBuf buf;
   std::ostream log(&buf);
-  core::RunOptions opt;
   opt.source = &sim;
   opt.observer = &reporter;
   opt.log_prefix = "agent_node";

@@ -14,6 +14,12 @@ class Args {
   Args(int argc, char** argv, const std::map<std::string, std::string>& flags, const std::string& usage,
        const std::map<std::string, std::string>& switches = {});
   bool has(const std::string& f) const { return values_.count(f) > 0; }
+  /// The flags and switches given, by name.
+  std::vector<std::string> given() const {
+    std::vector<std::string> v;
+    for (const auto& kv : values_) v.push_back(kv.first);
+    return v;
+  }
   std::string get(const std::string& f, const std::string& fallback = "") const;
   /// Integer value, or UsageError "--flag expects an integer".
   long getLong(const std::string& f, long fallback) const;

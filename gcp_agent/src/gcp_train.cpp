@@ -1,4 +1,6 @@
-// gcp_train: one training run in process; writes a run folder (config.yaml, train.csv, eval.csv, checkpoint.bin).
+// gcp_train: one training run in process; writes a run folder (config.yaml, train.csv, eval.csv, checkpoint.bin,
+// best.bin, resume.bin), or continues one (--resume DIR).
+#include <fstream>
 #include <iostream>
 #include <map>
 
@@ -8,12 +10,33 @@
 #include "gcp_core/util/allocator.h"
 #include "gcp_core/util/yaml_util.h"
 
+namespace {
+/// gcp_train --resume DIR: the run's own configuration, continued from its resume.bin.
+int resume(const gcp::agent::Args& args) {
+  using namespace gcp;
+  for (const auto& f : args.given())
+    if (f != "resume") throw core::UsageError("--resume continues a run as its config.yaml says; drop --" + f);
+  const std::string dir = args.get("resume");
+  if (!std::ifstream(dir + "/config.yaml")) throw core::UsageError(dir + " has no config.yaml; is it a gcp_train run folder?");
+  const auto cfg = core::TrainConfig::fromYaml(core::loadYamlFile(dir + "/config.yaml"));
+  core::Trainer trainer(cfg);
+  std::cout << "[gcp_train] resume " << dir << " | env " << cfg.env << " | agent " << cfg.agent << " | seed " << cfg.seed << " | steps "
+            << cfg.steps << std::endl;
+  core::RunOptions opt;
+  opt.resume = true;
+  trainer.run(dir, std::cout, opt);
+  std::cout << "[gcp_train] done: " << dir << "/eval.csv" << std::endl;
+  return 0;
+}
+}  // namespace
+
 int main(int argc, char** argv) {
   gcp::core::keepLargeAllocationsOnTheHeap();
   using namespace gcp;
   return agent::runTool("gcp_train", [&] {
     // one flag per hyper-parameter of core::trainParams() (--steps, --sac-gamma, --her-mode, ...), beside the run's own
-    std::map<std::string, std::string> flags{{"out", "run folder to write (required)"},
+    std::map<std::string, std::string> flags{{"out", "run folder to write (required unless --resume)"},
+                                             {"resume", "DIR: continue the run in DIR from its resume.bin, as its config.yaml says (no other flag)"},
                                              {"config", "YAML file of overrides, keys as in config.yaml"},
                                              {"her", "same as --her-mode"},
                                              {"transitions", "true: also write transitions.csv, every stored step (default false)"},
@@ -22,11 +45,14 @@ int main(int argc, char** argv) {
       flags[p.flag()] = p.doc + (p.key == "env" ? " (default dubins_hallway)" : p.key == "agent" ? " (default gcp2)"
                                                                                            : " (config.yaml: " + p.key + "; default: the environment's)");
     const agent::Args args(argc, argv, flags,
-                           "usage: gcp_train --out DIR [--env NAME] [--agent NAME] [--seed N] [--steps N] [--sac-gamma X] [...]");
+                           "usage: gcp_train --out DIR [--env NAME] [--agent NAME] [--seed N] [--steps N] [--sac-gamma X] [...]\n"
+                           "       gcp_train --resume DIR",
+                           {{"force", "replace the run already in --out (without it such a folder is refused)"}});
     if (args.help()) {
       std::cout << args.usage();
       return 0;
     }
+    if (args.has("resume")) return resume(args);
     if (!args.has("out")) throw core::UsageError("--out DIR is required (the run folder to write)");
     YAML::Node over = args.has("config") ? core::loadYamlFile(args.get("config")) : YAML::Node(YAML::NodeType::Map);
     if (!over.IsMap()) throw core::UsageError("--config file must hold a YAML map");
@@ -54,6 +80,7 @@ int main(int argc, char** argv) {
     const std::string tr = args.get("transitions", "false");
     if (tr != "true" && tr != "false") throw core::UsageError("--transitions expects true or false, got '" + tr + "'");
     opt.transitions = tr == "true";
+    opt.overwrite = args.has("force");
     trainer.run(args.get("out"), std::cout, opt);
     std::cout << "[gcp_train] done: " << args.get("out") << "/eval.csv" << std::endl;
     return 0;

@@ -10,23 +10,13 @@
 #include <vector>
 #include <sstream>
 
+#include "tool_run.h"
+
 namespace fs = std::filesystem;
 
 namespace {
-struct Result {
-  int code;
-  std::string out;
-};
-
-Result run(const std::string& cmd) {
-  Result r{0, ""};
-  FILE* p = popen((cmd + " 2>&1").c_str(), "r");
-  char buf[512];
-  while (std::fgets(buf, sizeof buf, p) != nullptr) r.out += buf;
-  const int status = pclose(p);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+using gcp::test::Result;
+using gcp::test::run;
 
 std::string lastLine(const std::string& s) {
   std::string t = s;

@@ -71,7 +71,7 @@ TEST(Training, CheckpointReproducesTheLastEvaluation) {
   EXPECT_NE(log.str().find("[gcp_train] step 1500/1500"), std::string::npos);
   for (const char* f : {"config.yaml", "train.csv", "eval.csv", "checkpoint.bin"}) EXPECT_TRUE(fs::exists(d / f)) << f;
   Trainer fresh(TrainConfig::fromYaml(YAML::LoadFile((d / "config.yaml").string())));
-  EXPECT_EQ(loadCheckpoint((d / "checkpoint.bin").string(), fresh.sac()), 1500);
+  EXPECT_EQ(loadCheckpoint((d / "checkpoint.bin").string(), fresh.sac()).step, 1500);
   const EvalSummary s = fresh.evaluateNow(1500, false), det = fresh.evaluateNow(1500, true);
   const std::string eval = slurp(d / "eval.csv");
   const std::string last = eval.substr(eval.rfind("1500,"));

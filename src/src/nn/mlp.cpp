@@ -106,6 +106,24 @@ void Mlp::save(std::ostream& os) const {
   }
 }
 
+void Mlp::save(StateWriter& w) const {
+  w.pod(static_cast<std::int64_t>(layers_.size()));
+  for (const auto& l : layers_) {
+    w.matrix(l.w);
+    w.vector(l.b);
+  }
+}
+
+void Mlp::load(StateReader& r, const std::string& name) {
+  const auto n = r.pod<std::int64_t>(name + " layer count");
+  if (n != static_cast<std::int64_t>(layers_.size()))
+    r.fail(name + " has " + std::to_string(n) + " layers, the run's configuration builds " + std::to_string(layers_.size()));
+  for (std::size_t i = 0; i < layers_.size(); ++i) {
+    r.matrixInto(layers_[i].w, name + " layer " + std::to_string(i) + " weights");
+    r.vectorInto(layers_[i].b, name + " layer " + std::to_string(i) + " biases");
+  }
+}
+
 void Mlp::load(std::istream& is) {
   std::int64_t n = 0;
   is.read(reinterpret_cast<char*>(&n), sizeof n);
@@ -151,6 +169,27 @@ void Adam::save(std::ostream& os) const {
     writeMatrix(os, vw_[i]);
     writeVector(os, mb_[i]);
     writeVector(os, vb_[i]);
+  }
+}
+
+void Adam::save(StateWriter& w) const {
+  w.pod(static_cast<std::int64_t>(t_));
+  for (std::size_t i = 0; i < mw_.size(); ++i) {
+    w.matrix(mw_[i]);
+    w.matrix(vw_[i]);
+    w.vector(mb_[i]);
+    w.vector(vb_[i]);
+  }
+}
+
+void Adam::load(StateReader& r, const std::string& name) {
+  t_ = static_cast<long>(r.count(name + " step count", std::int64_t{1} << 62));
+  for (std::size_t i = 0; i < mw_.size(); ++i) {
+    const std::string layer = name + " layer " + std::to_string(i);
+    r.matrixInto(mw_[i], layer + " weight first moments");
+    r.matrixInto(vw_[i], layer + " weight second moments");
+    r.vectorInto(mb_[i], layer + " bias first moments");
+    r.vectorInto(vb_[i], layer + " bias second moments");
   }
 }
 

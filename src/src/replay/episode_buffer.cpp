@@ -80,6 +80,46 @@ void EpisodeBuffer::add(Episode ep) {
   }
 }
 
+void EpisodeBuffer::save(StateWriter& w) const {
+  w.pod(static_cast<std::int64_t>(episodes_.size()));
+  for (const Episode& e : episodes_) {
+    for (const Matrix* m : {&e.obs, &e.ag, &e.actions, &e.paths, &e.bg, &e.fg}) w.matrix(*m);
+    w.pod(static_cast<std::int64_t>(e.absorbing.size()));
+    w.bytes(e.absorbing.data(), e.absorbing.size());
+    w.vector(e.env_goal);
+    w.pod(static_cast<std::int32_t>(e.substeps));
+    w.pod(static_cast<std::uint8_t>(e.env_terminal));
+  }
+}
+
+void EpisodeBuffer::load(StateReader& r) {
+  episodes_.clear();
+  cumulative_.clear();
+  transitions_ = 0;
+  const auto n = r.count("replay episode count", static_cast<std::int64_t>(r.left()));
+  const auto o = env_.obsDim(), g = env_.goalDim(), a = env_.actionDim();
+  for (std::int64_t i = 0; i < n; ++i) {
+    const std::string what = "replay episode " + std::to_string(i);
+    Episode e;
+    for (Matrix* m : {&e.obs, &e.ag, &e.actions, &e.paths, &e.bg, &e.fg}) *m = r.matrix(what);
+    e.absorbing.resize(static_cast<std::size_t>(r.count(what + " absorbing flags", e.actions.cols())));
+    r.bytes(e.absorbing.data(), e.absorbing.size(), what);
+    const Matrix goal = r.matrix(what + " goal");
+    if (goal.cols() != 1 || goal.rows() != g) r.fail(what + " goal is not a column of " + std::to_string(g) + ": corrupt");
+    e.env_goal = goal.col(0);
+    e.substeps = r.pod<std::int32_t>(what);
+    e.env_terminal = r.pod<std::uint8_t>(what) != 0;
+    const auto T = e.actions.cols();
+    const bool ok = T >= 1 && e.obs.rows() == o && e.obs.cols() == T + 1 && e.ag.rows() == g && e.ag.cols() == T + 1 &&
+                    e.actions.rows() == a && e.substeps >= 1 && e.paths.rows() == g && e.paths.cols() == T * e.substeps &&
+                    e.bg.rows() == g && e.bg.cols() == T && e.fg.rows() == g && e.fg.cols() == T &&
+                    (e.absorbing.empty() || static_cast<Eigen::Index>(e.absorbing.size()) == T);
+    if (!ok) r.fail(what + " has shapes that do not fit " + env_.name() + " (obs " + std::to_string(o) + ", goal " + std::to_string(g) +
+                    ", action " + std::to_string(a) + "): corrupt, or a checkpoint of another environment");
+    add(std::move(e));
+  }
+}
+
 std::pair<std::size_t, int> EpisodeBuffer::draw(Rng& rng) const {
   if (her_.episode_first) {  // the paper's Alg. 2: an episode, then a step of it
     const auto e = static_cast<std::size_t>(rng.uniformInt(0, static_cast<long>(episodes_.size()) - 1));

@@ -175,6 +175,43 @@ void Sac::save(std::ostream& os) const {
   os.write(reinterpret_cast<const char*>(&t), sizeof t);
 }
 
+void Sac::save(StateWriter& w) const {
+  w.pod(static_cast<std::int32_t>(input_dim_));
+  w.pod(static_cast<std::int32_t>(action_dim_));
+  actor_.save(w);
+  for (int i = 0; i < 2; ++i) {
+    critics_[i].save(w);
+    targets_[i].save(w);
+  }
+  actor_opt_.save(w);
+  for (const auto& o : critic_opt_) o.save(w);
+  w.pod(log_alpha_);
+  w.pod(alpha_opt_.lr);
+  w.pod(alpha_opt_.m);
+  w.pod(alpha_opt_.v);
+  w.pod(static_cast<std::int64_t>(alpha_opt_.t));
+}
+
+void Sac::load(StateReader& r) {
+  const auto in = r.pod<std::int32_t>("input size"), act = r.pod<std::int32_t>("action size");
+  if (in != input_dim_ || act != action_dim_)
+    r.fail("networks of input " + std::to_string(in) + " and action " + std::to_string(act) + ", the run's configuration builds " +
+           std::to_string(input_dim_) + " and " + std::to_string(action_dim_) + ": a checkpoint of another agent or environment?");
+  actor_.load(r, "actor");
+  for (int i = 0; i < 2; ++i) {
+    critics_[i].load(r, "critic " + std::to_string(i));
+    targets_[i].load(r, "target critic " + std::to_string(i));
+  }
+  actor_opt_.load(r, "actor optimiser");
+  for (int i = 0; i < 2; ++i) critic_opt_[i].load(r, "critic " + std::to_string(i) + " optimiser");
+  log_alpha_ = r.pod<float>("temperature");
+  alpha_opt_.lr = r.pod<float>("temperature optimiser");
+  alpha_opt_.m = r.pod<float>("temperature optimiser");
+  alpha_opt_.v = r.pod<float>("temperature optimiser");
+  alpha_opt_.t = static_cast<long>(r.pod<std::int64_t>("temperature optimiser"));
+  if (!std::isfinite(log_alpha_)) r.fail("the temperature is not finite");
+}
+
 void Sac::load(std::istream& is) {
   actor_.load(is);
   for (int i = 0; i < 2; ++i) {

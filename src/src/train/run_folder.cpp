@@ -1,5 +1,11 @@
 #include "gcp_core/train/run_folder.h"
 
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 
@@ -9,33 +15,59 @@
 namespace gcp::core {
 namespace fs = std::filesystem;
 namespace {
-constexpr char kMagic[8] = {'G', 'C', 'P', 'C', 'K', 'P', 'T', '1'};
-}  // namespace
+constexpr char kLegacyMagic[8] = {'G', 'C', 'P', 'C', 'K', 'P', 'T', '1'};
 
-void saveCheckpoint(const std::string& path, const Sac& sac, long step) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream os(tmp, std::ios::binary);
-    if (!os) throw UsageError("cannot write checkpoint " + tmp);
-    os.write(kMagic, sizeof kMagic);
-    const std::int64_t s = step;
-    os.write(reinterpret_cast<const char*>(&s), sizeof s);
-    sac.save(os);
-    if (!os) throw UsageError("writing checkpoint " + tmp + " failed (disk full?)");
-  }
-  fs::rename(tmp, path);
-}
-
-long loadCheckpoint(const std::string& path, Sac& sac) {
+/// A checkpoint written before state files: magic, step, the learner's unversioned stream.
+long loadLegacyCheckpoint(const std::string& path, Sac& sac) {
   std::ifstream is(path, std::ios::binary);
   if (!is) throw UsageError("cannot read checkpoint " + path);
   char magic[8];
   is.read(magic, sizeof magic);
-  if (!is || !std::equal(magic, magic + 8, kMagic)) throw UsageError(path + " is not a gcp checkpoint");
+  if (!is || !std::equal(magic, magic + 8, kLegacyMagic)) throw UsageError(path + " is not a gcp checkpoint");
   std::int64_t step = 0;
   is.read(reinterpret_cast<char*>(&step), sizeof step);
   sac.load(is);
   return step;
+}
+}  // namespace
+
+RunFolderLock::RunFolderLock(const std::string& dir) {
+  fs::create_directories(dir);
+  const std::string path = (fs::path(dir) / ".lock").string();
+  fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  if (fd_ < 0) throw UsageError("cannot open " + path + ": " + std::strerror(errno));
+  if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+    ::close(fd_);
+    throw UsageError("another process is training in " + dir + " (it holds " + path + "); wait for it or stop it first");
+  }
+}
+
+RunFolderLock::~RunFolderLock() {
+  if (fd_ >= 0) ::close(fd_);  // closing drops the lock
+}
+
+void saveCheckpoint(const std::string& path, const Sac& sac, const CheckpointInfo& info) {
+  StateWriter w;
+  w.pod(static_cast<std::int64_t>(info.step));
+  w.str(info.env);
+  w.str(info.agent);
+  sac.save(w);
+  writeStateFile(path, "policy", kPolicyVersion, w.data());
+}
+
+CheckpointInfo loadCheckpoint(const std::string& path, Sac& sac) {
+  CheckpointInfo info;
+  if (!isStateFile(path)) {
+    info.step = loadLegacyCheckpoint(path, sac);
+    return info;
+  }
+  StateReader r = readStateFile(path, "policy", kPolicyVersion);
+  info.step = r.count("step", std::int64_t{1} << 62);
+  info.env = r.str("environment name");
+  info.agent = r.str("agent name");
+  sac.load(r);
+  r.expectEnd();
+  return info;
 }
 
 std::string checkpointPath(const std::string& run, const std::string& which) {
@@ -57,7 +89,16 @@ LoadedRun loadRun(const std::string& run, const std::string& which, const std::s
   Rng unused(0);  // the checkpoint replaces the initial weights
   r.policy = std::make_unique<Policy>(AgentSpec::parse(r.config.agent), *r.env, std::move(planner), r.config.goal_deltas, r.config.sac, unused);
   r.checkpoint = checkpointPath(run, which);
-  r.step = loadCheckpoint(r.checkpoint, r.policy->sac());
+  try {
+    const CheckpointInfo info = loadCheckpoint(r.checkpoint, r.policy->sac());
+    if ((!info.env.empty() && info.env != r.config.env) || (!info.agent.empty() && info.agent != r.config.agent))
+      throw StateFileError(r.checkpoint + " was written by a run of " + info.agent + " on " + info.env + ", but " + run +
+                           "/config.yaml is " + r.config.agent + " on " + r.config.env);
+    r.step = info.step;
+  } catch (const StateFileError& e) {
+    const std::string prev = r.checkpoint + ".prev";
+    throw StateFileError(std::string(e.what()) + (fs::exists(prev) ? "; the one before it is " + prev + " (--checkpoint " + prev + ")" : ""));
+  }
   return r;
 }
 

@@ -41,13 +41,56 @@ std::string duration(double s) {
 
 }  // namespace
 
-TrainCsv::TrainCsv(const fs::path& path) : f_(path) {
+void RunCsv::create(const fs::path& path, const std::string& header) {
+  path_ = path;
+  f_.open(path, std::ios::trunc);
   if (!f_) throw UsageError("cannot write " + path.string());
+  f_ << header << "\n";
+}
+
+void RunCsv::resume(const fs::path& path, StateReader& r) {
+  path_ = path;
+  const auto size = r.pod<std::int64_t>(path.filename().string() + " size");
+  std::error_code ec;
+  const auto have = fs::file_size(path, ec);
+  if (ec) r.fail("it continues " + path.string() + ", which cannot be read: " + ec.message());
+  if (size < 0 || static_cast<std::uintmax_t>(size) > have)
+    r.fail("it continues " + path.string() + " from byte " + std::to_string(size) + ", but the file holds " + std::to_string(have) +
+           " bytes: was it replaced or cut?");
+  fs::resize_file(path, static_cast<std::uintmax_t>(size));
+  f_.open(path, std::ios::app);
+  if (!f_) throw UsageError("cannot append to " + path.string());
+}
+
+void RunCsv::save(StateWriter& w) {
+  f_.flush();
+  if (!f_) throw UsageError("writing " + path_.string() + " failed (disk full?)");
+  w.pod(static_cast<std::int64_t>(fs::file_size(path_)));
+}
+
+TrainCsv::TrainCsv(const fs::path& path, StateReader* resume) {
+  if (resume != nullptr) {
+    f_.resume(path, *resume);
+    for (double* v : {&w_.ret, &w_.success, &w_.switches, &w_.len, &w_.critic, &w_.actor, &w_.alpha, &w_.entropy, &w_.q})
+      *v = resume->pod<double>("train.csv window");
+    for (long* v : {&w_.sampled, &w_.replanned, &w_.behind}) *v = resume->pod<std::int64_t>("train.csv window");
+    w_.episodes = resume->pod<std::int32_t>("train.csv window");
+    w_.updates = resume->pod<std::int32_t>("train.csv window");
+    return;
+  }
   // her_replanned: share of sampled transitions whose bg' the planner recomputed; her_bg_behind: share of those whose
   // bg' lies behind the agent's motion, more than 120 degrees from it (goalBehind: a goal a car must turn round
   // for); steps_per_s last (wall clock)
-  f_ << "step,episodes,episode_return,success,episode_length,goal_switches,critic_loss,actor_loss,alpha,entropy,q_mean,"
-        "her_replanned,her_bg_behind,steps_per_s\n";
+  f_.create(path, "step,episodes,episode_return,success,episode_length,goal_switches,critic_loss,actor_loss,alpha,entropy,q_mean,"
+                 "her_replanned,her_bg_behind,steps_per_s");
+}
+
+void TrainCsv::save(StateWriter& w) {
+  f_.save(w);
+  for (double v : {w_.ret, w_.success, w_.switches, w_.len, w_.critic, w_.actor, w_.alpha, w_.entropy, w_.q}) w.pod(v);
+  for (long v : {w_.sampled, w_.replanned, w_.behind}) w.pod(static_cast<std::int64_t>(v));
+  w.pod(static_cast<std::int32_t>(w_.episodes));
+  w.pod(static_cast<std::int32_t>(w_.updates));
 }
 
 void TrainCsv::episode(double ret, bool success, int length, int switches) {
@@ -72,51 +115,67 @@ void TrainCsv::update(const SacStats& st, const SampledGoals& sg, int batch) {
 
 void TrainCsv::row(long step, double steps_per_s) {
   const double e = std::max(1, w_.episodes), u = std::max(1, w_.updates);
-  f_ << step << "," << w_.episodes << "," << num(w_.ret / e) << "," << num(w_.success / e) << "," << num(w_.len / e) << ","
+  f_.out() << step << "," << w_.episodes << "," << num(w_.ret / e) << "," << num(w_.success / e) << "," << num(w_.len / e) << ","
      << num(w_.switches / e) << "," << num(w_.critic / u) << "," << num(w_.actor / u) << "," << num(w_.alpha / u) << ","
      << num(w_.entropy / u) << "," << num(w_.q / u) << "," << num(static_cast<double>(w_.replanned) / std::max(1L, w_.sampled)) << ","
      << num(static_cast<double>(w_.behind) / std::max(1L, w_.replanned)) << "," << num(steps_per_s) << "\n";
-  f_.flush();
+  f_.out().flush();
   w_ = Window{};
 }
 
-EvalLog::EvalLog(const fs::path& out)
-    : f_(out / "eval.csv"), ckpt_((out / "checkpoint.bin").string()), best_((out / "best.bin").string()) {
-  if (!f_) throw UsageError("cannot write " + (out / "eval.csv").string());
+EvalLog::EvalLog(const fs::path& out, std::string env, std::string agent, StateReader* resume)
+    : ckpt_((out / "checkpoint.bin").string()), best_((out / "best.bin").string()), env_(std::move(env)), agent_(std::move(agent)) {
+  if (resume != nullptr) {
+    f_.resume(out / "eval.csv", *resume);
+    best_success_ = resume->pod<double>("best success");
+    return;
+  }
   // success_rate (and time to goal, return): the stochastic policy, eval_episodes per case (the paper's
   // protocol); deterministic_success_rate: tanh of the mean, once per case where the environment is deterministic
-  f_ << "step,success_rate,mean_time_to_goal,mean_return,episodes,deterministic_success_rate\n";
+  f_.create(out / "eval.csv", "step,success_rate,mean_time_to_goal,mean_return,episodes,deterministic_success_rate");
+}
+
+void EvalLog::save(StateWriter& w) {
+  f_.save(w);
+  w.pod(best_success_);
 }
 
 double EvalLog::record(long step, const EvalSummary& s, const EvalSummary& d, const Sac& sac) {
-  f_ << step << "," << num(s.success_rate) << "," << num(s.mean_time_to_goal) << "," << num(s.mean_return) << "," << s.episodes << ","
+  f_.out() << step << "," << num(s.success_rate) << "," << num(s.mean_time_to_goal) << "," << num(s.mean_return) << "," << s.episodes << ","
      << num(d.success_rate) << "\n";
-  f_.flush();
-  saveCheckpoint(ckpt_, sac, step);
+  f_.out().flush();
+  const CheckpointInfo info{step, env_, agent_};
+  saveCheckpoint(ckpt_, sac, info);
   if (s.success_rate >= best_success_) {  // the latest on ties
     best_success_ = s.success_rate;
-    saveCheckpoint(best_, sac, step);
+    saveCheckpoint(best_, sac, info);
   }
   return s.success_rate;
 }
 
-TransitionsCsv::TransitionsCsv(const fs::path& path) {
-  if (path.empty()) return;
-  f_.open(path);
-  if (!f_) throw UsageError("cannot write " + path.string());
-  f_ << "step,episode,t,obs,achieved_goal,bg,fg,action,reward,terminal,truncated,next_achieved_goal\n";
+TransitionsCsv::TransitionsCsv(const fs::path& path, StateReader* resume) {
+  if (resume != nullptr) {
+    if (resume->pod<std::uint8_t>("transitions.csv flag") != 0) f_.resume(path, *resume);
+    return;
+  }
+  if (!path.empty()) f_.create(path, "step,episode,t,obs,achieved_goal,bg,fg,action,reward,terminal,truncated,next_achieved_goal");
+}
+
+void TransitionsCsv::save(StateWriter& w) {
+  w.pod(static_cast<std::uint8_t>(f_.isOpen()));
+  if (f_.isOpen()) f_.save(w);
 }
 
 void TransitionsCsv::write(long step, long episode, int t, const Vector& obs, const Vector& ag, const Vector& bg, const Vector& fg,
                            const Vector& action, const StepResult& r, const Vector& next_ag) {
-  if (!f_.is_open()) return;
-  f_ << step << "," << episode << "," << t << "," << floats(obs) << "," << floats(ag) << "," << floats(bg) << "," << floats(fg) << ","
+  if (!f_.isOpen()) return;
+  f_.out() << step << "," << episode << "," << t << "," << floats(obs) << "," << floats(ag) << "," << floats(bg) << "," << floats(fg) << ","
      << floats(action) << "," << floats(Vector::Constant(1, r.reward)) << "," << r.terminal << "," << r.truncated << "," << floats(next_ag)
      << "\n";
 }
 
-ProgressLine::ProgressLine(std::ostream& log, std::string prefix, double period, long steps)
-    : log_(log), prefix_(std::move(prefix)), period_(period), steps_(steps), start_(std::chrono::steady_clock::now()), last_(start_) {}
+ProgressLine::ProgressLine(std::ostream& log, std::string prefix, double period, long steps, long first)
+    : log_(log), prefix_(std::move(prefix)), period_(period), steps_(steps), first_(first), start_(std::chrono::steady_clock::now()), last_(start_) {}
 
 double ProgressLine::elapsed() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count(); }
 
@@ -124,7 +183,7 @@ void ProgressLine::tick(long step, double success) {
   const auto now = std::chrono::steady_clock::now();
   if (std::chrono::duration<double>(now - last_).count() < period_ && step != steps_) return;
   last_ = now;
-  const double rate = step / elapsed();
+  const double rate = this->rate(step);
   log_ << "[" << prefix_ << "] step " << step << "/" << steps_ << " (" << std::fixed << std::setprecision(1) << 100.0 * step / steps_
        << "%) | " << std::setprecision(0) << rate << " steps/s | ETA " << duration((steps_ - step) / rate) << " | success "
        << std::setprecision(2) << success << std::defaultfloat << std::endl;

@@ -2,11 +2,22 @@
 
 #include <filesystem>
 #include <fstream>
+#include <optional>
+#include <sstream>
+#include <utility>
 
 #include "gcp_core/env/registry.h"
 
 namespace gcp::core {
 namespace fs = std::filesystem;
+namespace {
+/// config.yaml's text, which a resume state must have been written under.
+std::string configText(const TrainConfig& c) {
+  std::ostringstream o;
+  o << c.toYaml();
+  return o.str();
+}
+}  // namespace
 
 Trainer::Trainer(TrainConfig config, std::unique_ptr<Planner> planner)
     : config_(std::move(config)), rngs_(config_.seed) {
@@ -23,44 +34,137 @@ EvalSummary Trainer::evaluateNow(long step, bool deterministic) {
   return evaluate(*eval_env_, *policy_, eval_env_->evalCases(), episodesPerCase(deterministic), rng, deterministic);
 }
 
+/// The files a run appends to.
+struct Trainer::Logs {
+  TrainCsv train;
+  EvalLog evals;
+  TransitionsCsv transitions;
+};
+
 void Trainer::run(const std::string& out, std::ostream& log, const RunOptions& options) {
-  fs::create_directories(out);
-  std::ofstream(fs::path(out) / "config.yaml") << config_.toYaml() << "\n";
-  TrainCsv train_csv(fs::path(out) / "train.csv");
-  EvalLog evals(out);
-  TransitionsCsv transitions(options.transitions ? fs::path(out) / "transitions.csv" : fs::path());
-  ProgressLine line(log, options.log_prefix, config_.progress_seconds, config_.steps);
+  const fs::path dir(out);
+  const RunFolderLock lock(out);
+  TrainProgress progress;
+  EpisodeTally tally;
+  std::optional<StateReader> state;
+  if (options.resume) state.emplace(restore(out, log, options.log_prefix, progress, tally));
+  if (!options.resume) prepareFolder(out, options.overwrite);
+  if (!options.resume) std::ofstream(dir / "config.yaml") << config_.toYaml() << "\n";
+  StateReader* r = state ? &*state : nullptr;
+  Logs logs{TrainCsv(dir / "train.csv", r), EvalLog(dir, config_.env, config_.agent, r),
+            TransitionsCsv(options.transitions || r != nullptr ? dir / "transitions.csv" : fs::path(), r)};
+  if (r != nullptr) r->expectEnd();
+  progress.steps = config_.steps;
+  if (progress.step >= config_.steps) {
+    log << "[" << options.log_prefix << "] " << out << " is complete (" << config_.steps << " steps); nothing to resume" << std::endl;
+    return;
+  }
+  ProgressLine line(log, options.log_prefix, config_.progress_seconds, config_.steps, progress.step);
   LocalStepSource local(*env_, rngs_.env);  // env_ holds the rules (goal reached, failure) whichever simulator steps
   EpisodeDriver driver(options.source != nullptr ? *options.source : local, *env_, policy_->planner(), policy_->spec());
-  TrainProgress progress;
-  progress.steps = config_.steps;
-  auto evaluateAt = [&](long step) { progress.success_rate = evals.record(step, evaluateNow(step, false), evaluateNow(step, true), policy_->sac()); };
-  evaluateAt(0);
+  bool snapshot_due = false, in_episode = false;
+  auto evaluateAt = [&](long step) {
+    progress.success_rate = logs.evals.record(step, evaluateNow(step, false), evaluateNow(step, true), policy_->sac());
+    snapshot_due = true;
+  };
+  if (r == nullptr) evaluateAt(0);
   EpisodeWriter writer;
-  EpisodeTally tally;
-  for (long step = 0; step < config_.steps; ++step) {
-    if (step == 0 || driver.ended()) tally.start(driver, writer);
+  for (long step = progress.step; step < config_.steps; ++step) {
+    if (!std::exchange(in_episode, true)) tally.start(driver, writer);
     const auto [bg, fg] = driver.conditioning();
     const Vector obs = driver.obs(), ag = driver.achievedGoal();  // s_t, as the step moves the driver on
     const Vector action = step < config_.random_steps ? randomAction() : policy_->act(obs, ag, bg, fg, false, rngs_.act);
     driver.send(action);
     // the update sees only finished episodes, none of which this step can change
-    if (step + 1 > config_.random_steps && buffer_->transitions() > 0) learn(train_csv, progress);
-    const StepResult& r = driver.receive(options.observer);
-    transitions.write(step, tally.episode, writer.length(), obs, ag, bg, fg, action, r, driver.achievedGoal());
-    writer.add(action, bg, fg, r, driver.achievedGoal());
-    tally.add(r, *env_);
+    if (step + 1 > config_.random_steps && buffer_->transitions() > 0) learn(logs.train, progress);
+    const StepResult& res = driver.receive(options.observer);
+    logs.transitions.write(step, tally.episode, writer.length(), obs, ag, bg, fg, action, res, driver.achievedGoal());
+    writer.add(action, bg, fg, res, driver.achievedGoal());
+    tally.add(res, *env_);
     progress.goal_switches += driver.switched() ? 1 : 0;
-    if (driver.ended()) finishEpisode(tally, driver, writer, train_csv, progress);
+    if (driver.ended()) finishEpisode(tally, driver, writer, logs.train, progress);
+    in_episode = !driver.ended();
     const long done = step + 1;
-    if (done % 1000 == 0) train_csv.row(done, done / line.elapsed());
+    if (done % 1000 == 0) logs.train.row(done, line.rate(done));
     if (done % config_.eval_every == 0) evaluateAt(done);
     progress.step = done;
-    progress.steps_per_second = done / line.elapsed();
+    progress.steps_per_second = line.rate(done);
+    if (snapshot_due && !in_episode) saveResume(out, progress, tally, logs);  // nothing in progress to keep
+    snapshot_due = snapshot_due && in_episode;
     if (options.observer != nullptr) options.observer->onStep(progress);
     line.tick(done, progress.success_rate);
   }
   if (config_.steps % config_.eval_every != 0) evaluateAt(config_.steps);
+  saveResume(out, progress, tally, logs);  // a resume of a finished run has nothing left to do
+}
+
+void Trainer::prepareFolder(const std::string& out, bool overwrite) const {
+  const fs::path dir(out);
+  const char* kept[] = {"eval.csv", "train.csv", "checkpoint.bin", "best.bin", "resume.bin", "resume.bin.prev"};
+  for (const char* f : kept) {
+    if (overwrite || !fs::exists(dir / f)) continue;
+    throw UsageError(out + " already holds a run (" + f + "): resume it (gcp_train --resume " + out +
+                     ", agent_node _resume:=true) or replace it (gcp_train --force, agent_node _force:=true)");
+  }
+  fs::create_directories(dir);
+  for (const std::string f : {"resume.bin", "checkpoint.bin", "best.bin", "transitions.csv"}) {
+    fs::remove(dir / f);
+    fs::remove(dir / (f + ".prev"));
+  }
+}
+
+StateReader Trainer::restore(const std::string& out, std::ostream& log, const std::string& prefix, TrainProgress& progress,
+                             EpisodeTally& tally) {
+  const std::string path = (fs::path(out) / "resume.bin").string();
+  std::string problems;
+  for (const std::string& p : {path, path + ".prev"}) {
+    if (!fs::exists(p)) {
+      problems += (problems.empty() ? "" : "; ") + p + " does not exist";
+      continue;
+    }
+    std::optional<StateReader> r;
+    try {
+      r.emplace(readStateFile(p, "resume", kResumeVersion));
+    } catch (const StateFileError& e) {
+      problems += (problems.empty() ? "" : "; ") + std::string(e.what());
+      continue;
+    }
+    if (r->str("configuration") != configText(config_))
+      r->fail("written under another configuration than " + out + "/config.yaml holds now; restore that file or start afresh");
+    if (!problems.empty()) log << "[" << prefix << "] warning: " << problems << "; resuming from the one before, " << p << std::endl;
+    progress.step = r->count("step", config_.steps);
+    tally.episode = r->pod<std::int64_t>("episode counter");
+    progress.episodes = r->pod<std::int64_t>("episode counter");
+    progress.goal_switches = r->pod<std::int64_t>("switch counter");
+    progress.success_rate = r->pod<double>("latest success");
+    policy_->sac().load(*r);
+    for (Rng* g : {&rngs_.env, &rngs_.act, &rngs_.learn}) g->load(*r);
+    buffer_->load(*r);
+    log << "[" << prefix << "] resuming " << out << " at step " << progress.step << " (" << buffer_->transitions()
+        << " stored transitions)" << std::endl;
+    return std::move(*r);
+  }
+  throw StateFileError("cannot resume " + out + ": " + problems +
+                       (problems.find("does not exist") != std::string::npos && !fs::exists(path + ".prev")
+                            ? " (the run stopped before its first episode ended; start it again with --force)"
+                            : ""));
+}
+
+void Trainer::saveResume(const std::string& out, const TrainProgress& progress, const EpisodeTally& tally, Logs& logs) {
+  StateWriter w;
+  w.str(configText(config_));
+  w.pod(static_cast<std::int64_t>(progress.step));
+  w.pod(static_cast<std::int64_t>(tally.episode));
+  w.pod(static_cast<std::int64_t>(progress.episodes));
+  w.pod(static_cast<std::int64_t>(progress.goal_switches));
+  w.pod(progress.success_rate);
+  policy_->sac().save(w);
+  for (const Rng* g : {&rngs_.env, &rngs_.act, &rngs_.learn}) g->save(w);
+  buffer_->save(w);
+  logs.train.save(w);
+  logs.evals.save(w);
+  logs.transitions.save(w);
+  writeStateFile((fs::path(out) / "resume.bin").string(), "resume", kResumeVersion, w.data());
 }
 
 Vector Trainer::randomAction() {

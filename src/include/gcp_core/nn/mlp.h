@@ -3,6 +3,7 @@
 #include <vector>
 
 #include "gcp_core/util/rng.h"
+#include "gcp_core/util/state_file.h"
 #include "gcp_core/util/types.h"
 
 namespace gcp::core {
@@ -35,7 +36,10 @@ class Mlp {
   std::vector<Linear>& layers() { return layers_; }
   const std::vector<Linear>& layers() const { return layers_; }
 
-  /// Binary (de)serialisation of the weights.
+  /// The weights into a state file, shapes first; load checks them against this network's (`name` in errors).
+  void save(StateWriter& w) const;
+  void load(StateReader& r, const std::string& name);
+  /// The unversioned stream of checkpoints written before state files (read for older run folders).
   void save(std::ostream& os) const;
   void load(std::istream& is);
 
@@ -52,6 +56,10 @@ class Adam {
   Adam(const Mlp& net, float lr, float beta1 = 0.9f, float beta2 = 0.999f, float eps = 1e-8f);
   /// Apply one step with the gradients accumulated in net.
   void step(Mlp& net);
+  /// Step count and moments (state file; shapes checked against the network's, `name` in errors).
+  void save(StateWriter& w) const;
+  void load(StateReader& r, const std::string& name);
+  /// The unversioned stream of older checkpoints.
   void save(std::ostream& os) const;
   void load(std::istream& is);
 

@@ -71,6 +71,11 @@ class EpisodeBuffer {
   std::size_t episodes() const { return episodes_.size(); }
   const Episode& episode(std::size_t i) const { return episodes_[i]; }
 
+  /// Every stored episode into a state file; load replaces the contents with them, checking each episode's shapes
+  /// against the environment's sizes (what a resumed run samples from is what the interrupted one held).
+  void save(StateWriter& w) const;
+  void load(StateReader& r);
+
   /// Sample B transitions uniformly; relabel, recompute r / term / bg' (one batched planner call).
   SacBatch sample(int batch_size, const InputBuilder& inputs, Rng& rng, SampledGoals* goals = nullptr) const;
 

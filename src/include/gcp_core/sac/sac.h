@@ -45,6 +45,11 @@ class Sac {
   /// Critic input [policy input; action].
   Matrix criticInput(const Matrix& input, const Matrix& action) const;
 
+  /// Networks, targets, optimiser moments and temperature into a state file; load checks every shape against the
+  /// networks this Sac was built with.
+  void save(StateWriter& w) const;
+  void load(StateReader& r);
+  /// The unversioned stream of checkpoints written before state files (GCPCKPT1), read for older run folders.
   void save(std::ostream& os) const;
   void load(std::istream& is);
 

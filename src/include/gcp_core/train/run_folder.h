@@ -7,12 +7,38 @@
 #include "gcp_core/planner/planner.h"
 #include "gcp_core/sac/sac.h"
 #include "gcp_core/train/train_config.h"
+#include "gcp_core/util/state_file.h"
 
 namespace gcp::core {
 
-/// Save / load the learner's state with a header naming the step; atomic (written beside, then renamed).
-void saveCheckpoint(const std::string& path, const Sac& sac, long step);
-long loadCheckpoint(const std::string& path, Sac& sac);
+/// An exclusive lock on a run folder (flock on DIR/.lock) for as long as it lives, so that two processes never
+/// train into one folder; the kernel drops it when the process dies, however it dies.
+class RunFolderLock {
+ public:
+  /// Throws UsageError when another process holds the folder.
+  explicit RunFolderLock(const std::string& dir);
+  ~RunFolderLock();
+  RunFolderLock(const RunFolderLock&) = delete;
+  RunFolderLock& operator=(const RunFolderLock&) = delete;
+
+ private:
+  int fd_ = -1;
+};
+
+/// What a policy checkpoint says about itself besides the learner's state.
+struct CheckpointInfo {
+  long step = 0;
+  std::string env, agent;  ///< the run's; empty in checkpoints written before state files
+};
+/// Format version of policy checkpoints (checkpoint.bin, best.bin).
+constexpr std::uint32_t kPolicyVersion = 1;
+
+/// A policy checkpoint: a state file (version, shapes, checksum, written atomically with the previous one kept as
+/// path.prev) holding the step, the run's environment and agent, networks, optimiser moments and temperature.
+void saveCheckpoint(const std::string& path, const Sac& sac, const CheckpointInfo& info);
+/// Load a policy checkpoint into `sac` (whose shapes it must match); reads older unversioned checkpoints too.
+/// Throws StateFileError naming the file and the problem.
+CheckpointInfo loadCheckpoint(const std::string& path, Sac& sac);
 
 /// The checkpoint a --checkpoint value names in a run folder: latest (checkpoint.bin), best (best.bin) or a file.
 /// Throws UsageError when best.bin is missing (a run made before it was kept).

@@ -8,18 +8,40 @@
 #include "gcp_core/replay/episode_buffer.h"
 #include "gcp_core/sac/sac.h"
 #include "gcp_core/train/evaluator.h"
+#include "gcp_core/util/state_file.h"
 
 namespace gcp::core {
+
+/// One append-only CSV of a run folder, which a resumed run continues where its resume state was taken.
+class RunCsv {
+ public:
+  /// Create `path` (truncating it) with its header line.
+  void create(const std::filesystem::path& path, const std::string& header);
+  /// Cut `path` back to the size recorded by save() and append from there; throws StateFileError if the file is
+  /// missing or shorter than that.
+  void resume(const std::filesystem::path& path, StateReader& r);
+  /// Flush and record the file's size.
+  void save(StateWriter& w);
+  std::ofstream& out() { return f_; }
+  bool isOpen() const { return f_.is_open(); }
+
+ private:
+  std::filesystem::path path_;
+  std::ofstream f_;
+};
 
 /// train.csv: every 1000 steps, the means of the training episodes finished and of the updates made since the
 /// last row, HER's replanning shares, and the wall-clock rate.
 class TrainCsv {
  public:
-  explicit TrainCsv(const std::filesystem::path& path);
+  /// `resume`: continue the file and the window a resume state recorded; nullptr: create it.
+  TrainCsv(const std::filesystem::path& path, StateReader* resume);
   void episode(double ret, bool success, int length, int switches);
   void update(const SacStats& st, const SampledGoals& sg, int batch);
   /// Write the row of `step` and start the next window.
   void row(long step, double steps_per_s);
+  /// The file's size and the open window.
+  void save(StateWriter& w);
 
  private:
   struct Window {
@@ -29,7 +51,7 @@ class TrainCsv {
     long sampled = 0, replanned = 0, behind = 0;  ///< HER: transitions, those whose bg' was replanned, of those behind
     int updates = 0;
   };
-  std::ofstream f_;
+  RunCsv f_;
   Window w_;
 };
 
@@ -37,41 +59,48 @@ class TrainCsv {
 /// highest stochastic success, the latest on ties (best.bin).
 class EvalLog {
  public:
-  explicit EvalLog(const std::filesystem::path& out);
+  /// `env`, `agent`: the run's, written into its checkpoints. `resume`: continue as a resume state recorded.
+  EvalLog(const std::filesystem::path& out, std::string env, std::string agent, StateReader* resume);
   /// Log the evaluation at `step` (stochastic `s`, deterministic `d`) and checkpoint `sac`; returns s's success.
   double record(long step, const EvalSummary& s, const EvalSummary& d, const Sac& sac);
+  /// The file's size and the best success so far.
+  void save(StateWriter& w);
 
  private:
-  std::ofstream f_;
-  std::string ckpt_, best_;
+  RunCsv f_;
+  std::string ckpt_, best_, env_, agent_;
   double best_success_ = -1;
 };
 
 /// transitions.csv, every stored step with floats to round-trip precision; does nothing unless opened.
 class TransitionsCsv {
  public:
-  /// `path` empty: write nothing.
-  explicit TransitionsCsv(const std::filesystem::path& path);
+  /// `path` empty: write nothing. `resume`: continue the file if the resume state says the run wrote it.
+  TransitionsCsv(const std::filesystem::path& path, StateReader* resume);
   void write(long step, long episode, int t, const Vector& obs, const Vector& ag, const Vector& bg, const Vector& fg,
              const Vector& action, const StepResult& r, const Vector& next_ag);
+  void save(StateWriter& w);
 
  private:
-  std::ofstream f_;
+  RunCsv f_;
 };
 
 /// The progress line ("[prefix] step n/N (p%) | r steps/s | ETA | success"), every `period` seconds and at the end.
 class ProgressLine {
  public:
-  ProgressLine(std::ostream& log, std::string prefix, double period, long steps);
+  /// `first`: the step the run starts (or resumes) at, so that rates count only this process's steps.
+  ProgressLine(std::ostream& log, std::string prefix, double period, long steps, long first = 0);
   void tick(long step, double success);
   /// Seconds since construction.
   double elapsed() const;
+  /// Steps per second of wall clock since construction, at `step`.
+  double rate(long step) const { return (step - first_) / elapsed(); }
 
  private:
   std::ostream& log_;
   std::string prefix_;
   double period_;
-  long steps_;
+  long steps_, first_;
   std::chrono::steady_clock::time_point start_, last_;
 };
 

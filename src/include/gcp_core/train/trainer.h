@@ -36,18 +36,29 @@ struct RunOptions {
   TrainObserver* observer = nullptr;  ///< told about every step and goal switch
   std::string log_prefix = "gcp_train";
   bool transitions = false;  ///< also write transitions.csv: every stored step, floats to round-trip precision
+  /// Continue the run in the folder from its resume.bin (resume.bin.prev where that is damaged), appending to its
+  /// CSVs; the result is the run an uninterrupted process would have made.
+  bool resume = false;
+  /// Start afresh even where the folder already holds a run (without it, or resume, such a folder is refused).
+  bool overwrite = false;
 };
+
+/// Format version of resume.bin.
+constexpr std::uint32_t kResumeVersion = 1;
 
 /// One training run of Algorithm 1: act with the goal tracker, store whole episodes, one SAC update per
 /// step after the random phase, periodic evaluation, CSV logs and checkpoints in a run folder: the latest
-/// (checkpoint.bin) and the one of the highest evaluation success, the latest on ties (best.bin).
+/// (checkpoint.bin) and the one of the highest evaluation success, the latest on ties (best.bin). At the first
+/// episode end after each evaluation (and at the end) it writes resume.bin: the learner with its optimiser, the
+/// replay buffer, every random stream, the counters and the CSVs' sizes, from which a killed run resumes exactly.
 /// Each step's update uses the episodes finished before that step, so it can run while the step is
 /// being simulated (see StepSource).
 class Trainer {
  public:
   /// `planner`: the planner of the acting-time tracker and of HER's bg' (nullptr: the environment's own).
   explicit Trainer(TrainConfig config, std::unique_ptr<Planner> planner = nullptr);
-  /// Train config.steps environment steps, writing out/config.yaml, train.csv, eval.csv, checkpoint.bin, best.bin.
+  /// Train config.steps environment steps, writing out/config.yaml, train.csv, eval.csv, checkpoint.bin, best.bin,
+  /// resume.bin; or continue them (options.resume).
   void run(const std::string& out, std::ostream& log, const RunOptions& options = {});
 
   const TrainConfig& config() const { return config_; }
@@ -70,6 +81,14 @@ class Trainer {
   void learn(TrainCsv& csv, TrainProgress& progress);
   void finishEpisode(const EpisodeTally& tally, const EpisodeDriver& driver, EpisodeWriter& writer, TrainCsv& csv,
                      TrainProgress& progress);
+  struct Logs;
+  /// Refuse a folder that holds a run unless `overwrite`; then clear the state files of the run it replaces.
+  void prepareFolder(const std::string& out, bool overwrite) const;
+  /// resume.bin of `out` (or resume.bin.prev, with a warning, where the first is missing or damaged), checked
+  /// against this trainer's configuration, with the learner, streams and buffer restored from it.
+  StateReader restore(const std::string& out, std::ostream& log, const std::string& prefix, TrainProgress& progress,
+                      EpisodeTally& tally);
+  void saveResume(const std::string& out, const TrainProgress& progress, const EpisodeTally& tally, Logs& logs);
 
   TrainConfig config_;
   RunRngs rngs_;

@@ -2,6 +2,8 @@
 #include <cmath>
 #include <cstdint>
 
+#include "gcp_core/util/state_file.h"
+
 namespace gcp::core {
 
 /// Seeded pseudo-random source (xoshiro256**); portable, so a seed gives the same run everywhere.
@@ -60,6 +62,18 @@ class Rng {
   }
   /// True with probability p.
   bool bernoulli(double p) { return uniform() < p; }
+
+  /// The whole state (the four words and the cached normal), for checkpoints that resume a run exactly.
+  void save(StateWriter& w) const {
+    for (auto s : s_) w.pod(s);
+    w.pod(spare_);
+    w.pod(static_cast<std::uint8_t>(has_spare_));
+  }
+  void load(StateReader& r) {
+    for (auto& s : s_) s = r.pod<std::uint64_t>("random stream");
+    spare_ = r.pod<double>("random stream");
+    has_spare_ = r.pod<std::uint8_t>("random stream") != 0;
+  }
 
  private:
   static std::uint64_t rotl(std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
