@@ -7,6 +7,8 @@
 #include <sstream>
 
 #include "gcp_core/env/registry.h"
+#include "gcp_core/planner/planner.h"
+#include "gcp_core/train/episode_driver.h"
 #include "gcp_core/train/trainer.h"
 
 using namespace gcp::core;
@@ -196,4 +198,88 @@ TEST(Training, EveryEnvironmentTrainsAndEvaluatesTheSameForASeed) {
     }
     for (const auto& d : {a, b}) fs::remove_all(d);
   }
+}
+
+namespace {
+/// The environment's own planner, refusing every query that starts in the band 2.4 < x < 3.1 of the hallway.
+class RefusingPlanner : public Planner {
+ public:
+  explicit RefusingPlanner(std::unique_ptr<Planner> inner, float lo = 2.4f, float hi = 3.1f) : inner_(std::move(inner)), lo_(lo), hi_(hi) {}
+  int goalDim() const override { return inner_->goalDim(); }
+  PlanResult plan(const Eigen::Ref<const Vector>& from, const Eigen::Ref<const Vector>& goal) const override {
+    if (from[0] > lo_ && from[0] < hi_) {
+      PlanResult r;
+      r.message = "x " + std::to_string(from[0]) + " is in the refused band";
+      return r;
+    }
+    return inner_->plan(from, goal);
+  }
+
+ private:
+  std::unique_ptr<Planner> inner_;
+  float lo_, hi_;
+};
+
+/// Sum of train.csv's planner_refusals column.
+long refusalsIn(const std::string& csv) {
+  std::istringstream in(csv);
+  std::string line;
+  std::getline(in, line);
+  const std::string head = line.substr(0, line.find("planner_refusals"));
+  const long col = std::count(head.begin(), head.end(), ',');
+  long sum = 0;
+  while (std::getline(in, line)) {
+    std::istringstream f(line);
+    std::string v;
+    for (long k = 0; k <= col; ++k) std::getline(f, v, ',');
+    sum += std::stol(v);
+  }
+  return sum;
+}
+}  // namespace
+
+TEST(Training, PlannerRefusalsAreCountedLoggedOncePerKindAndSurvived) {
+  TrainConfig cfg = tiny("gcp2", 5);
+  cfg.steps = 3000;
+  const auto env = makeEnv(cfg.env_config);
+  const fs::path d = tmpdir("refusals");
+  std::ostringstream log;
+  Trainer(cfg, std::make_unique<RefusingPlanner>(makePlanner(cfg.env_config, *env))).run(d.string(), log);
+  const std::string text = log.str();
+  EXPECT_NE(text.find("[gcp_train] step 3000/3000"), std::string::npos) << text;  // the run finished its budget
+  // (a refusal while acting ends the episode: EpisodeDriver's test below)
+  for (const std::string kind : {"a training episode's start (another is drawn)", "HER's bg' (the sample is dropped from its batch)"}) {
+    const std::string line = "warning: the planner refused " + kind + ": ";
+    const auto at = text.find(line);
+    ASSERT_NE(at, std::string::npos) << kind << "\n" << text;
+    EXPECT_EQ(text.find(line, at + 1), std::string::npos) << kind << " logged more than once";
+    EXPECT_NE(text.find("is in the refused band", at), std::string::npos);
+  }
+  EXPECT_GT(refusalsIn(slurp(d / "train.csv")), 10);
+  fs::remove_all(d);
+}
+
+TEST(EpisodeDriver, ARefusedReplanEndsTheEpisodeAsATruncatedFailure) {
+  // the car drives straight along the hallway from the evaluation start; its first goal is junction A (1.75, 1.75),
+  // where the replan is refused
+  const TrainConfig cfg = tiny("gcp2", 0);
+  auto env = makeEnv(cfg.env_config);
+  const RefusingPlanner planner(makePlanner(cfg.env_config, *env), 1.6f, 1.9f);
+  Rng rng(0);
+  LocalStepSource source(*env, rng);
+  EpisodeDriver d(source, *env, planner, AgentSpec::parse("gcp2"));
+  d.resetTo(env->evalCases().back());  // (5.25, 1.75): straight on
+  int steps = 0;
+  while (!d.ended() && steps < env->maxEpisodeSteps()) {
+    d.send(Vector::Zero(1));
+    const StepResult& r = d.receive();
+    ++steps;
+    if (d.ended()) {
+      EXPECT_TRUE(r.truncated);
+      EXPECT_FALSE(r.terminal);
+    }
+  }
+  EXPECT_LT(steps, 20);  // ended at the junction, not at the step limit
+  EXPECT_NE(d.refusal().find("is in the refused band"), std::string::npos) << d.refusal();
+  EXPECT_FALSE(d.switched());
 }

@@ -29,7 +29,7 @@ core::PlanResult toPlanResult(const gcp_msgs::PlanPath::Response& res, int goal_
 }
 
 core::Matrix toFirstGoals(const gcp_msgs::NextGoals::Response& res, Eigen::Index queries, int goal_dim) {
-  if (!res.success) throw std::runtime_error("planner_node refused a batch: " + res.message);
+  if (!res.success) throw core::PlanRefused("planner_node refused a batch: " + res.message);
   if (res.first_goals.size() != static_cast<std::size_t>(queries * goal_dim))
     throw std::runtime_error("next_goals answered " + std::to_string(res.first_goals.size()) + " values for " + std::to_string(queries) +
                              " queries");

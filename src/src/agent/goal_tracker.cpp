@@ -6,7 +6,7 @@ namespace gcp::core {
 
 void GoalTracker::replan(const Vector& from) {
   const PlanResult p = planner_.plan(from, env_goal_);
-  if (!p.ok) throw std::runtime_error("planner: " + p.message);
+  if (!p.ok) throw PlanRefused("planner: " + p.message);
   plan_ = p.goals;
   bg_ = plan_.col(0);
 }

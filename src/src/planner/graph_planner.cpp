@@ -43,7 +43,7 @@ Matrix Planner::firstGoals(const Matrix& from, const Matrix& final_goals) const 
   Matrix out(goalDim(), from.cols());
   for (Eigen::Index i = 0; i < from.cols(); ++i) {
     const PlanResult p = plan(from.col(i), final_goals.col(i));
-    if (!p.ok) throw std::runtime_error("planner failed on a batched query: " + p.message);
+    if (!p.ok) throw PlanRefused("planner failed on a batched query: " + p.message);
     out.col(i) = p.goals.col(0);
   }
   return out;

@@ -45,7 +45,7 @@ Matrix LinePlanner::firstGoals(const Matrix& from, const Matrix& final_goals) co
   for (Eigen::Index i = 0; i < from.cols(); ++i) {
     const Vector f = from.col(i), g = final_goals.col(i);
     const double d = (g - f).norm();
-    if (!std::isfinite(d)) throw std::runtime_error("planner failed on a batched query: start or goal is not finite");
+    if (!std::isfinite(d)) throw PlanRefused("planner failed on a batched query: start or goal is not finite");
     const int parts = partsFor(d);
     out.col(i) = parts == 1 ? g : Vector(f + (g - f) / static_cast<float>(parts));
   }

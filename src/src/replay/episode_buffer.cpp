@@ -148,13 +148,55 @@ EpisodeBuffer::Target EpisodeBuffer::target(const Episode& ep, int t, const Vect
       r.replan = switched;  // its bg' comes from the batched planner call of sample()
       break;
     }
-    if (switched) r.next_bg = planner_.firstGoals(ep.ag.col(k + 1), fg).col(0);
+    if (!switched) continue;
+    try {
+      r.next_bg = planner_.firstGoals(ep.ag.col(k + 1), fg).col(0);
+    } catch (const PlanRefused& e) {
+      r.refused = e.what();
+      break;
+    }
   }
   r.next_step = k + 1;
   return r;
 }
 
-void EpisodeBuffer::replan(const std::vector<Eigen::Index>& which, SampledGoals& sg) const {
+namespace {
+std::string pointText(const Eigen::Ref<const Vector>& p) {
+  std::string s = "(";
+  for (Eigen::Index i = 0; i < p.size(); ++i) s += (i ? ", " : "") + std::to_string(p[i]);
+  return s + ")";
+}
+
+/// Keep the columns (entries) `keep` of m.
+template <class M>
+void keepCols(M& m, const std::vector<Eigen::Index>& keep) {
+  if (m.size() == 0) return;
+  M out(m.rows(), static_cast<Eigen::Index>(keep.size()));
+  for (std::size_t k = 0; k < keep.size(); ++k) out.col(static_cast<Eigen::Index>(k)) = m.col(keep[k]);
+  m = std::move(out);
+}
+template <class T>
+void keepItems(std::vector<T>& v, const std::vector<Eigen::Index>& keep) {
+  std::vector<T> out;
+  for (const Eigen::Index i : keep) out.push_back(v[static_cast<std::size_t>(i)]);
+  v = std::move(out);
+}
+
+/// Drop the samples `dropped` (refused by the planner) from a batch being built.
+void dropSamples(const std::vector<Eigen::Index>& dropped, SampledGoals& sg, SacBatch& b) {
+  std::vector<Eigen::Index> keep;
+  for (Eigen::Index i = 0; i < static_cast<Eigen::Index>(sg.episode.size()); ++i)
+    if (std::find(dropped.begin(), dropped.end(), i) == dropped.end()) keep.push_back(i);
+  for (Matrix* m : {&sg.bg, &sg.fg, &sg.next_bg, &b.action}) keepCols(*m, keep);
+  for (Vector* v : {&b.reward, &b.terminal, &b.discount, &b.target_max}) keepCols(*v, keep);
+  keepItems(sg.episode, keep);
+  keepItems(sg.step, keep);
+  keepItems(sg.next_step, keep);
+  keepItems(sg.relabelled, keep);
+}
+}  // namespace
+
+void EpisodeBuffer::replan(const std::vector<Eigen::Index>& which, SampledGoals& sg, std::vector<Eigen::Index>& dropped) const {
   if (which.empty()) return;
   // eq. 5: bg_{t+1} = plan(s_{t+1}, fg)[0], all queries of the batch in one call
   const Eigen::Index g = env_.goalDim();
@@ -163,9 +205,26 @@ void EpisodeBuffer::replan(const std::vector<Eigen::Index>& which, SampledGoals&
     from.col(static_cast<Eigen::Index>(k)) = episodes_[sg.episode[which[k]]].ag.col(sg.next_step[which[k]]);
     finals.col(static_cast<Eigen::Index>(k)) = sg.fg.col(which[k]);
   }
-  const Matrix first = planner_.firstGoals(from, finals);
+  Matrix first;
+  std::vector<bool> refused(which.size(), false);
+  try {
+    first = planner_.firstGoals(from, finals);
+  } catch (const PlanRefused&) {  // which queries: one by one (rare, so the cost does not matter)
+    first.resize(g, from.cols());
+    for (std::size_t k = 0; k < which.size(); ++k) {
+      const PlanResult p = planner_.plan(from.col(static_cast<Eigen::Index>(k)), finals.col(static_cast<Eigen::Index>(k)));
+      refused[k] = !p.ok;
+      if (p.ok) first.col(static_cast<Eigen::Index>(k)) = p.goals.col(0);
+      if (!p.ok) sg.refusals.push_back("HER's bg' from " + pointText(from.col(static_cast<Eigen::Index>(k))) + " to " +
+                                       pointText(finals.col(static_cast<Eigen::Index>(k))) + ": " + p.message);
+    }
+  }
   for (std::size_t k = 0; k < which.size(); ++k) {
     const Eigen::Index i = which[k];
+    if (refused[k]) {
+      dropped.push_back(i);
+      continue;
+    }
     sg.next_bg.col(i) = first.col(static_cast<Eigen::Index>(k));
     const Episode& ep = episodes_[sg.episode[i]];
     const Vector motion = ep.ag.col(sg.next_step[i]) - ep.ag.col(sg.next_step[i] - 1);
@@ -192,7 +251,7 @@ SacBatch EpisodeBuffer::sample(int n, const InputBuilder& inputs, Rng& rng, Samp
   if (her_.n_step > 1) b.discount.resize(n);
   const bool clip = her_.clip_final && spec_.twoGoals() && env_.goalsTerminal();
   if (clip) b.target_max = Vector::Constant(n, std::numeric_limits<float>::infinity());
-  std::vector<Eigen::Index> need_plan;
+  std::vector<Eigen::Index> need_plan, dropped;
   for (int i = 0; i < n; ++i) {
     const auto [e, t] = draw(rng);
     const Episode& ep = episodes_[e];
@@ -211,8 +270,12 @@ SacBatch EpisodeBuffer::sample(int n, const InputBuilder& inputs, Rng& rng, Samp
     sg.step[i] = t;
     sg.next_step[i] = r.next_step;
     if (r.replan) need_plan.push_back(i);
+    if (!r.refused.empty()) dropped.push_back(i);
+    if (!r.refused.empty()) sg.refusals.push_back("HER's bg' inside an n-step target: " + r.refused);
   }
-  replan(need_plan, sg);
+  replan(need_plan, sg, dropped);
+  if (!dropped.empty()) dropSamples(dropped, sg, b);
+  n = static_cast<int>(sg.episode.size());
   b.input.resize(inputs.dim(), n);
   b.next_input.resize(inputs.dim(), n);
   for (int i = 0; i < n; ++i) {

@@ -12,6 +12,7 @@ void EpisodeDriver::start(const EpisodeStart& s0) {
   env_goal_ = s0.env_goal;
   ended_ = switched_ = false;
   steps_ = 0;
+  refusal_.clear();
 }
 
 const StepResult& EpisodeDriver::receive(TrainObserver* observer) {
@@ -20,7 +21,13 @@ const StepResult& EpisodeDriver::receive(TrainObserver* observer) {
   obs_ = last_.obs;
   ag_ = last_.achieved_path.col(last_.achieved_path.cols() - 1);
   ended_ = last_.terminal || last_.truncated;
-  switched_ = !ended_ && tracker_.update(rules_, last_);
+  try {
+    switched_ = !ended_ && tracker_.update(rules_, last_);
+  } catch (const PlanRefused& e) {
+    refusal_ = e.what();
+    switched_ = false;
+    ended_ = last_.truncated = true;
+  }
   if (switched_ && observer != nullptr) observer->onSwitch(tracker_.lastSwitch());
   return last_;
 }

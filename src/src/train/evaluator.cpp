@@ -35,7 +35,12 @@ EpisodeOutcome runEpisode(StepSource& source, const Env& rules, Policy& policy, 
                           bool record, TrainObserver* observer) {
   EpisodeOutcome o;
   EpisodeDriver d(source, rules, policy.planner(), policy.spec());
-  d.resetTo(c);
+  try {
+    d.resetTo(c);
+  } catch (const PlanRefused& e) {  // no plan from the case's start: the episode fails without a step
+    o.refusal = e.what();
+    return o;
+  }
   std::vector<Vector> cols;
   bool failed = false;
   for (int t = 0; t < rules.maxEpisodeSteps(); ++t) {
@@ -52,6 +57,7 @@ EpisodeOutcome runEpisode(StepSource& source, const Env& rules, Policy& policy, 
     ++o.steps;
     if (o.time_to_goal < 0 && rules.reached(r.achieved_path, d.envGoal())) o.time_to_goal = t + 1;
     failed = failed || rules.failed(r.obs);
+    if (!d.refusal().empty()) o.refusal = d.refusal();
     if (d.ended()) break;
     o.switches += d.switched() ? 1 : 0;
   }

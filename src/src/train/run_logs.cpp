@@ -73,22 +73,23 @@ TrainCsv::TrainCsv(const fs::path& path, StateReader* resume) {
     f_.resume(path, *resume);
     for (double* v : {&w_.ret, &w_.success, &w_.switches, &w_.len, &w_.critic, &w_.actor, &w_.alpha, &w_.entropy, &w_.q})
       *v = resume->pod<double>("train.csv window");
-    for (long* v : {&w_.sampled, &w_.replanned, &w_.behind}) *v = resume->pod<std::int64_t>("train.csv window");
+    for (long* v : {&w_.sampled, &w_.replanned, &w_.behind, &w_.refusals}) *v = resume->pod<std::int64_t>("train.csv window");
     w_.episodes = resume->pod<std::int32_t>("train.csv window");
     w_.updates = resume->pod<std::int32_t>("train.csv window");
     return;
   }
   // her_replanned: share of sampled transitions whose bg' the planner recomputed; her_bg_behind: share of those whose
   // bg' lies behind the agent's motion, more than 120 degrees from it (goalBehind: a goal a car must turn round
-  // for); steps_per_s last (wall clock)
+  // for); planner_refusals: queries the planner refused (HER samples dropped, training episodes ended or redrawn);
+  // steps_per_s last (wall clock)
   f_.create(path, "step,episodes,episode_return,success,episode_length,goal_switches,critic_loss,actor_loss,alpha,entropy,q_mean,"
-                 "her_replanned,her_bg_behind,steps_per_s");
+                 "her_replanned,her_bg_behind,planner_refusals,steps_per_s");
 }
 
 void TrainCsv::save(StateWriter& w) {
   f_.save(w);
   for (double v : {w_.ret, w_.success, w_.switches, w_.len, w_.critic, w_.actor, w_.alpha, w_.entropy, w_.q}) w.pod(v);
-  for (long v : {w_.sampled, w_.replanned, w_.behind}) w.pod(static_cast<std::int64_t>(v));
+  for (long v : {w_.sampled, w_.replanned, w_.behind, w_.refusals}) w.pod(static_cast<std::int64_t>(v));
   w.pod(static_cast<std::int32_t>(w_.episodes));
   w.pod(static_cast<std::int32_t>(w_.updates));
 }
@@ -105,6 +106,7 @@ void TrainCsv::update(const SacStats& st, const SampledGoals& sg, int batch) {
   w_.sampled += batch;
   w_.replanned += sg.planner_queries;
   w_.behind += sg.behind;
+  w_.refusals += static_cast<long>(sg.refusals.size());
   w_.critic += st.critic_loss;
   w_.actor += st.actor_loss;
   w_.alpha += st.alpha;
@@ -118,7 +120,7 @@ void TrainCsv::row(long step, double steps_per_s) {
   f_.out() << step << "," << w_.episodes << "," << num(w_.ret / e) << "," << num(w_.success / e) << "," << num(w_.len / e) << ","
      << num(w_.switches / e) << "," << num(w_.critic / u) << "," << num(w_.actor / u) << "," << num(w_.alpha / u) << ","
      << num(w_.entropy / u) << "," << num(w_.q / u) << "," << num(static_cast<double>(w_.replanned) / std::max(1L, w_.sampled)) << ","
-     << num(static_cast<double>(w_.behind) / std::max(1L, w_.replanned)) << "," << num(steps_per_s) << "\n";
+     << num(static_cast<double>(w_.behind) / std::max(1L, w_.replanned)) << "," << w_.refusals << "," << num(steps_per_s) << "\n";
   f_.out().flush();
   w_ = Window{};
 }

@@ -44,6 +44,8 @@ struct Trainer::Logs {
 void Trainer::run(const std::string& out, std::ostream& log, const RunOptions& options) {
   const fs::path dir(out);
   const RunFolderLock lock(out);
+  log_ = &log;
+  log_prefix_ = options.log_prefix;
   TrainProgress progress;
   EpisodeTally tally;
   std::optional<StateReader> state;
@@ -70,7 +72,7 @@ void Trainer::run(const std::string& out, std::ostream& log, const RunOptions& o
   if (r == nullptr) evaluateAt(0);
   EpisodeWriter writer;
   for (long step = progress.step; step < config_.steps; ++step) {
-    if (!std::exchange(in_episode, true)) tally.start(driver, writer);
+    if (!std::exchange(in_episode, true)) startEpisode(tally, driver, writer, logs.train);
     const auto [bg, fg] = driver.conditioning();
     const Vector obs = driver.obs(), ag = driver.achievedGoal();  // s_t, as the step moves the driver on
     const Vector action = step < config_.random_steps ? randomAction() : policy_->act(obs, ag, bg, fg, false, rngs_.act);
@@ -177,6 +179,8 @@ void Trainer::learn(TrainCsv& csv, TrainProgress& progress) {
   for (int u = 0; u < config_.updates_per_step; ++u) {
     SampledGoals sg;
     const SacBatch b = buffer_->sample(config_.sac.batch_size, policy_->inputs(), rngs_.learn, &sg);
+    for (const auto& m : sg.refusals) noteRefusal("HER's bg' (the sample is dropped from its batch)", m);
+    if (b.input.cols() == 0) continue;  // every sample refused
     const SacStats st = policy_->sac().update(b, rngs_.learn);
     csv.update(st, sg, config_.sac.batch_size);
     progress.last_update = st;
@@ -186,8 +190,31 @@ void Trainer::learn(TrainCsv& csv, TrainProgress& progress) {
 void Trainer::finishEpisode(const EpisodeTally& tally, const EpisodeDriver& driver, EpisodeWriter& writer, TrainCsv& csv,
                             TrainProgress& progress) {
   ++progress.episodes;
+  if (!driver.refusal().empty()) {  // the episode ended there, truncated
+    noteRefusal("a replan while acting (the episode ends there)", driver.refusal());
+    csv.refusal();
+  }
   csv.episode(tally.ret, tally.success, writer.length(), driver.tracker().switches());
   buffer_->add(writer.finish());
+}
+
+void Trainer::startEpisode(EpisodeTally& tally, EpisodeDriver& driver, EpisodeWriter& writer, TrainCsv& csv) {
+  for (int tries = 1;; ++tries) {
+    try {
+      tally.start(driver, writer);
+      return;
+    } catch (const PlanRefused& e) {
+      if (tries == 1000) throw UsageError("the planner refused 1000 training starts in a row; the last: " + std::string(e.what()));
+      noteRefusal("a training episode's start (another is drawn)", e.what());
+      csv.refusal();
+    }
+  }
+}
+
+void Trainer::noteRefusal(const std::string& kind, const std::string& message) {
+  if (!refusal_kinds_.insert(kind).second || log_ == nullptr) return;
+  *log_ << "[" << log_prefix_ << "] warning: the planner refused " << kind << ": " << message
+        << " (counted in train.csv, planner_refusals; only the first of each kind is logged)" << std::endl;
 }
 
 void EpisodeTally::start(EpisodeDriver& driver, EpisodeWriter& writer) {

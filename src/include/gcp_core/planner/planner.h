@@ -1,9 +1,17 @@
 #pragma once
+#include <stdexcept>
 #include <string>
 
 #include "gcp_core/util/types.h"
 
 namespace gcp::core {
+
+/// A query the planner has no plan for (a start or goal in a wall or outside the map, not finite): a refusal, which
+/// training counts and survives, unlike a planner that cannot be reached at all.
+class PlanRefused : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
 
 /// A plan, or the reason there is none.
 struct PlanResult {
@@ -20,7 +28,7 @@ class Planner {
   /// Plan from the achieved goal phi(s) to a final goal; a refusal says which input is wrong.
   virtual PlanResult plan(const Eigen::Ref<const Vector>& from, const Eigen::Ref<const Vector>& final_goal) const = 0;
   /// First goal of each plan for many queries at once (one call per batch; columns are queries).
-  /// Throws std::runtime_error if any query has no plan.
+  /// Throws PlanRefused if any query has no plan (plan() says which).
   virtual Matrix firstGoals(const Matrix& from, const Matrix& final_goals) const;
 };
 

@@ -1,5 +1,6 @@
 #pragma once
 #include <deque>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -54,6 +55,9 @@ struct SampledGoals {
   /// Of those, the ones whose bg' lies behind the agent (goalBehind(bg' - ag', ag' - ag)). A car that cannot turn
   /// round cannot reach such a goal; the planner joined only at nodes gave many.
   int behind = 0;
+  /// Samples dropped because the planner refused their bg' (PlanRefused), with its message; the batch is smaller by
+  /// as many.
+  std::vector<std::string> refusals;
 };
 
 /// True where `to_goal` points more than 120 degrees away from `motion`: reaching the goal means turning round
@@ -87,12 +91,14 @@ class EpisodeBuffer {
     bool terminal = false, replan = false;
     Vector next_bg;
     int next_step = 0;
+    std::string refused;  ///< the planner's refusal of a bg' inside the n steps (the sample is dropped)
   };
   /// A stored transition (episode, step): uniformly over transitions, or an episode first (her.sampling).
   std::pair<std::size_t, int> draw(Rng& rng) const;
   Target target(const Episode& ep, int t, const Vector& bg, const Vector& fg) const;
-  /// bg' of the transitions `which` from one batched planner call.
-  void replan(const std::vector<Eigen::Index>& which, SampledGoals& sg) const;
+  /// bg' of the transitions `which` from one batched planner call; where the batch is refused, query by query, and
+  /// the refused ones are added to `dropped`.
+  void replan(const std::vector<Eigen::Index>& which, SampledGoals& sg, std::vector<Eigen::Index>& dropped) const;
 
   long capacity_;
   const Env& env_;

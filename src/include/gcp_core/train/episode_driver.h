@@ -1,4 +1,5 @@
 #pragma once
+#include <string>
 #include <utility>
 
 #include "gcp_core/agent/goal_tracker.h"
@@ -37,6 +38,9 @@ class EpisodeDriver {
   /// True when the last step switched bg.
   bool switched() const { return switched_; }
   int steps() const { return steps_; }
+  /// The planner's refusal that ended the episode at the last step (a replan at a reached bg had no plan: the
+  /// episode ends there, truncated, as a failure); empty otherwise.
+  const std::string& refusal() const { return refusal_; }
   const GoalTracker& tracker() const { return tracker_; }
 
  private:
@@ -48,6 +52,7 @@ class EpisodeDriver {
   StepResult last_;
   bool ended_ = false, switched_ = false;
   int steps_ = 0;
+  std::string refusal_;
 };
 
 }  // namespace gcp::core

@@ -16,6 +16,7 @@ struct EpisodeOutcome {
   float ret = 0.f;        ///< sum of the environment's rewards
   int switches = 0;
   Matrix trajectory;      ///< rows: obs, bg, fg (conditioning), action, min Q(s, bg, fg, a); a column per step (on request)
+  std::string refusal;    ///< the planner's refusal that ended the episode (a failure), if one did
 };
 
 /// Aggregate over an evaluation set.

@@ -38,6 +38,8 @@ class TrainCsv {
   TrainCsv(const std::filesystem::path& path, StateReader* resume);
   void episode(double ret, bool success, int length, int switches);
   void update(const SacStats& st, const SampledGoals& sg, int batch);
+  /// A planner refusal met while acting or at an episode's start (HER's come with update()).
+  void refusal() { ++w_.refusals; }
   /// Write the row of `step` and start the next window.
   void row(long step, double steps_per_s);
   /// The file's size and the open window.
@@ -49,6 +51,7 @@ class TrainCsv {
     int episodes = 0;
     double critic = 0, actor = 0, alpha = 0, entropy = 0, q = 0;
     long sampled = 0, replanned = 0, behind = 0;  ///< HER: transitions, those whose bg' was replanned, of those behind
+    long refusals = 0;                            ///< planner refusals: HER samples dropped, episodes ended or redrawn
     int updates = 0;
   };
   RunCsv f_;

@@ -1,6 +1,7 @@
 #pragma once
 #include <iosfwd>
 #include <memory>
+#include <set>
 #include <string>
 
 #include "gcp_core/agent/goal_tracker.h"
@@ -81,6 +82,10 @@ class Trainer {
   void learn(TrainCsv& csv, TrainProgress& progress);
   void finishEpisode(const EpisodeTally& tally, const EpisodeDriver& driver, EpisodeWriter& writer, TrainCsv& csv,
                      TrainProgress& progress);
+  /// A training episode's start; where the planner refuses its start and goal, noted, and another is drawn.
+  void startEpisode(EpisodeTally& tally, EpisodeDriver& driver, EpisodeWriter& writer, TrainCsv& csv);
+  /// Log the first planner refusal of each kind (episode start, acting, HER's bg') with its query.
+  void noteRefusal(const std::string& kind, const std::string& message);
   struct Logs;
   /// Refuse a folder that holds a run unless `overwrite`; then clear the state files of the run it replaces.
   void prepareFolder(const std::string& out, bool overwrite) const;
@@ -95,6 +100,9 @@ class Trainer {
   std::unique_ptr<Env> env_, eval_env_;
   std::unique_ptr<Policy> policy_;
   std::unique_ptr<EpisodeBuffer> buffer_;
+  std::ostream* log_ = nullptr;  ///< run()'s log, for warnings
+  std::string log_prefix_;
+  std::set<std::string> refusal_kinds_;  ///< kinds of refusal already logged
 };
 
 /// One training run into the folder `out`: what gcp_train does, and agent_node's train mode through ROS
