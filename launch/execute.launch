@@ -2,6 +2,9 @@
      sim_node in lock-step, planner_node, and agent_node without learning.
      roslaunch gcp_launch execute.launch run:=runs/gcp2_s0 [record:=true] -->
 <launch>
+  <!-- ROS 1 has no authentication: the nodes bind to loopback unless ROS_IP or ROS_HOSTNAME says otherwise (export
+       ROS_IP=127.0.0.1 before roslaunch for the master too; see README, "Network") -->
+  <env if="$(eval optenv('ROS_HOSTNAME', '') == '')" name="ROS_IP" value="$(optenv ROS_IP 127.0.0.1)"/>
   <arg name="run" doc="run folder with config.yaml and checkpoint.bin (written by gcp_train)"/>
   <arg name="env" default="dubins_hallway" doc="environment name; must be the one the run was trained on"/>
   <arg name="episodes" default="1" doc="episodes per case"/>

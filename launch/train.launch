@@ -4,6 +4,9 @@
      a run that was stopped.
      roslaunch gcp_launch train.launch out:=$PWD/runs/ros_gcp2_s0 [seed:=0 steps:=100000 record:=true rviz:=true] -->
 <launch>
+  <!-- ROS 1 has no authentication: the nodes bind to loopback unless ROS_IP or ROS_HOSTNAME says otherwise (export
+       ROS_IP=127.0.0.1 before roslaunch for the master too; see README, "Network") -->
+  <env if="$(eval optenv('ROS_HOSTNAME', '') == '')" name="ROS_IP" value="$(optenv ROS_IP 127.0.0.1)"/>
   <arg name="out" doc="run folder to write (an absolute path: roslaunch runs nodes in ~/.ros)"/>
   <arg name="env" default="dubins_hallway" doc="environment name (a YAML in gcp_core's config/envs)"/>
   <arg name="agent" default="gcp2" doc="sac_her | sac_her_seq | gcp_final | gcp2 | gcp3 | ..."/>

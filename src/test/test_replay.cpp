@@ -286,7 +286,7 @@ TEST(TwoGoalHer, AbsorbingStatesEndTheTargetOnlyWhenAsked) {
   }
 }
 
-TEST(TwoGoalHer, ClipFinalCapsTheTargetWhereBgIsFgAndNowhereElse) {
+TEST(TwoGoalHer, ClipFinalCapsTheTargetWhereBgIsFgAndClipAllEverywhere) {
   Fixture f;
   HerConfig her = HerConfig::parse("both", 0.8f);
   her.clip_final = true;
@@ -306,6 +306,12 @@ TEST(TwoGoalHer, ClipFinalCapsTheTargetWhereBgIsFgAndNowhereElse) {
   EXPECT_GT(capped, 0);
   EXPECT_LT(capped, 512);
   her.clip_final = false;
+  her.clip_all = true;  // every target: 2 where bg != fg
+  EpisodeBuffer all(1000, f.env, f.counting, AgentSpec::parse("gcp2"), her);
+  all.add(f.drive("gcp2", 20));
+  const SacBatch ba = all.sample(512, inputs, rng, &g);
+  for (int i = 0; i < 512; ++i) EXPECT_EQ(ba.target_max[i], g.bg.col(i) == g.fg.col(i) ? 1.f : 2.f) << i;
+  her.clip_all = false;
   EpisodeBuffer plain(1000, f.env, f.counting, AgentSpec::parse("gcp2"), her);
   plain.add(f.drive("gcp2", 20));
   EXPECT_EQ(plain.sample(8, inputs, rng).target_max.size(), 0);  // off by default: the paper's targets

@@ -249,7 +249,7 @@ SacBatch EpisodeBuffer::sample(int n, const InputBuilder& inputs, Rng& rng, Samp
   b.reward.resize(n);
   b.terminal.resize(n);
   if (her_.n_step > 1) b.discount.resize(n);
-  const bool clip = her_.clip_final && spec_.twoGoals() && env_.goalsTerminal();
+  const bool clip = (her_.clip_final || her_.clip_all) && spec_.twoGoals() && env_.goalsTerminal();
   if (clip) b.target_max = Vector::Constant(n, std::numeric_limits<float>::infinity());
   std::vector<Eigen::Index> need_plan, dropped;
   for (int i = 0; i < n; ++i) {
@@ -261,7 +261,7 @@ SacBatch EpisodeBuffer::sample(int n, const InputBuilder& inputs, Rng& rng, Samp
     b.reward[i] = r.ret;
     b.terminal[i] = r.terminal ? 1.f : 0.f;
     if (her_.n_step > 1) b.discount[i] = r.discount;
-    if (clip && bg == fg) b.target_max[i] = 1.f;
+    if (clip) b.target_max[i] = bg == fg ? 1.f : her_.clip_all ? 2.f : b.target_max[i];
     b.action.col(i) = ep.actions.col(t);
     sg.bg.col(i) = bg;
     sg.fg.col(i) = fg;

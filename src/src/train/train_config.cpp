@@ -170,6 +170,8 @@ std::vector<TrainParam> targetParams() {
   t.push_back(sampling);
   t.push_back(field<bool>("her.clip_final", "clip the TD target to 1 where bg = fg (goal-terminal environments; ours)",
                           [](C& c) -> bool& { return c.her.clip_final; }));
+  t.push_back(field<bool>("her.clip_all", "clip every TD target to the most its goals pay: 2, 1 where bg = fg (goal-terminal; ours)",
+                          [](C& c) -> bool& { return c.her.clip_all; }));
   t.push_back(field<bool>("goal_deltas", "absolute-goal environments also feed bg - ag and fg - ag (ours; false: the paper's input)",
                           [](C& c) -> bool& { return c.goal_deltas; }));
   t.push_back(field<bool>("absorbing_terminal", "end the TD target at absorbing states, a stuck Dubins car (ours)",
@@ -283,6 +285,7 @@ TrainConfig TrainConfig::fromYaml(const YAML::Node& node) {
   if (!copy["absorbing_terminal"]) copy["absorbing_terminal"] = false;
   if (!copy["n_step"]) copy["n_step"] = 1;
   if (!copy["her"]["sampling"]) copy["her"]["sampling"] = "transitions";
+  if (!copy["her"]["clip_all"]) copy["her"]["clip_all"] = false;
   TrainConfig c = parse(copy);
   c.env_config = env_config;
   return c;

@@ -19,6 +19,10 @@ struct HerConfig {
   /// with reward 1, the largest return there (HER clips its targets to the returns possible, Andrychowicz et al.
   /// 2017). Near pairs bg != fg are worth about 2, and an unclipped critic carries that over to bg = fg.
   bool clip_final = false;
+  /// Clip every TD target to the most its goals can pay in goal-terminal environments: 2 where bg != fg (one for bg,
+  /// one for fg, which ends the xGC-MDP), 1 where bg = fg; HER's clipping to the returns possible. The probes of
+  /// issue 10 found SnakeMaze5's critic at about 2.4 where the ball stalls. Config key `her.clip_all`.
+  bool clip_all = false;
   /// End the TD target at absorbing states (StepResult::absorbing: a Dubins car stuck on a wall until the episode
   /// ends). Their value is 0 under any policy, the same as a terminal state's; bootstrapped, it is only learnt
   /// through Q(s) <- gamma Q(s) and pulled up by the free states next to it. Not in the paper, whose Dubins
