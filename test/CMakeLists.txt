@@ -1,14 +1,14 @@
 cmake_minimum_required(VERSION 3.16)
 project(gcp_test CXX)
 
-find_package(catkin REQUIRED COMPONENTS gcp_core gcp_msgs roscpp nav_msgs rosbag)
+find_package(catkin REQUIRED COMPONENTS gcp_core gcp_msgs roscpp nav_msgs rosbag rosgraph_msgs)
 # gcp_planner and gcp_sim are run by the launch files, not linked
 catkin_package()
 
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
   # one gtest client per launch file
-  foreach(t planner_service:planner sim_lockstep:sim_lockstep sim_envs:sim_envs execute:execute train:train)
+  foreach(t planner_service:planner sim_lockstep:sim_lockstep sim_envs:sim_envs execute:execute train:train faults:faults)
     string(REPLACE ":" ";" parts ${t})
     list(GET parts 0 client)
     list(GET parts 1 launch)

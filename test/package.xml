@@ -15,5 +15,6 @@
   <depend>roscpp</depend>
   <depend>nav_msgs</depend>
   <depend>rosbag</depend>
+  <depend>rosgraph_msgs</depend>
   <test_depend>rostest</test_depend>
 </package>

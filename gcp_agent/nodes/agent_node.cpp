@@ -6,6 +6,9 @@
 //   ~planner_type (string, "")  graph | line | ompl instead of the YAML's planner.type (the local planner)
 //   ~listeners (int, 0)          wait until this many nodes subscribe to goal_switch (a recorder, a test)
 //   ~linger (bool, false)        stay up when done, keeping the latched status (tests); else exit
+//   ~call_timeout (double, 60)   s before a service call to sim_node or planner_node is given up and retried
+//   ~wait_limit (double, 600)    s a node may stay away (warned about every 10 s) before the agent gives up
+//   ~state_timeout (double, 10)  s for sim_node's state after an action; then the episode is dropped (sim lost)
 //  train (writes the run folder gcp_train writes):
 //   ~out (string, required)      run folder
 //   ~env (string, dubins_hallway), ~agent (string, gcp2), ~seed (int, 0): as gcp_train; sim_node's ~seed must match
@@ -14,8 +17,9 @@
 //   ~her (string)                both | bg_only | fg_only | none (the older name of ~her/mode)
 //   ~config (string)             YAML file of overrides, keys as in config.yaml (gcp_train --config)
 //   ~transitions (bool, false)   also write transitions.csv (every stored step)
-//   ~resume (bool, false)        continue the run in ~out from its resume.bin, as its config.yaml says (the other
-//                                hyper-parameters are not read); sim_node restarts its stream of training starts
+//   ~resume (false)              true: continue the run in ~out from its resume.bin, as its config.yaml says (the
+//                                other hyper-parameters are not read; sim_node restarts its stream of training
+//                                starts); auto: resume where ~out has a resume.bin, else start (a respawned agent)
 //   ~force (bool, false)         replace the run already in ~out (without it, or ~resume, such a folder is refused)
 //  execute:
 //   ~run (string, required)      run folder (config.yaml, checkpoint.bin) of gcp_train or of mode train
@@ -81,9 +85,29 @@ YAML::Node overridesFromParams(ros::NodeHandle& pnh) {
 }
 
 /// The planner_node client, or nullptr for the core planner in this process (~planner local).
+/// ~resume: true, false, or auto (resume where the folder has a resume.bin).
+bool resumeWanted(ros::NodeHandle& pnh, const std::string& run) {
+  XmlRpc::XmlRpcValue v;
+  if (!pnh.getParam("resume", v)) return false;
+  if (v.getType() == XmlRpc::XmlRpcValue::TypeBoolean) return static_cast<bool>(v);
+  if (v.getType() == XmlRpc::XmlRpcValue::TypeString && static_cast<std::string>(v) == "auto")
+    return std::filesystem::exists(run + "/resume.bin") || std::filesystem::exists(run + "/resume.bin.prev");
+  throw core::UsageError("~resume must be true, false or auto");
+}
+
+/// ~call_timeout and ~wait_limit.
+Patience patience(const ros::NodeHandle& pnh) {
+  Patience p;
+  pnh.param("call_timeout", p.call_s, p.call_s);
+  pnh.param("wait_limit", p.total_s, p.total_s);
+  pnh.param("state_timeout", p.state_s, p.state_s);
+  if (!(p.call_s > 0) || !(p.total_s > 0)) throw core::UsageError("~call_timeout and ~wait_limit must be > 0 seconds");
+  return p;
+}
+
 std::unique_ptr<core::Planner> remotePlanner(ros::NodeHandle& nh, const std::string& planner, const core::TrainConfig& cfg) {
   if (planner != "service") return nullptr;
-  return std::make_unique<RosPlanner>(nh, core::makeEnv(cfg.env_config)->goalDim());
+  return std::make_unique<RosPlanner>(nh, core::makeEnv(cfg.env_config)->goalDim(), patience(ros::NodeHandle("~")));
 }
 
 /// Wait for planner_node's services (when used), sim_node and the listeners asked for.
@@ -102,7 +126,7 @@ void train(ros::NodeHandle& nh, ros::NodeHandle& pnh, const std::string& planner
   pnh.param<std::string>("env", env, "dubins_hallway");
   pnh.param<std::string>("agent", agent, "gcp2");
   core::RunOptions opt;
-  pnh.param("resume", opt.resume, false);
+  opt.resume = resumeWanted(pnh, run);
   pnh.param("force", opt.overwrite, false);
   const std::string saved = run + "/config.yaml";
   if (opt.resume && !std::filesystem::exists(saved)) throw core::UsageError("~resume: " + run + " has no config.yaml; is it a run folder?");
@@ -110,7 +134,7 @@ void train(ros::NodeHandle& nh, ros::NodeHandle& pnh, const std::string& planner
                                      : core::TrainConfig::resolve(env, agent, overridesFromParams(pnh));
   core::selectPlanner(cfg.env_config, planner_type);  // the local planner's type (graph | line | ompl)
   const std::unique_ptr<core::Env> rules = core::makeEnv(cfg.env_config);  // goal reached and failure: the simulator's rules
-  RosSim sim(nh, *rules);
+  RosSim sim(nh, *rules, patience(pnh));
   Reporter reporter(nh, sim);
   connect(planner, sim, reporter, listeners);
   ROS_INFO("agent_node: training %s on %s, seed %lu, %ld steps -> %s (planner: %s)", cfg.agent.c_str(), cfg.env.c_str(),
@@ -137,7 +161,7 @@ void execute(ros::NodeHandle& nh, ros::NodeHandle& pnh, const std::string& plann
   core::selectPlanner(probe.env_config, planner_type);
   core::LoadedRun loaded = core::loadRun(run, "latest", planner_type, remotePlanner(nh, planner, probe));
   const core::Env& rules = *loaded.env;
-  RosSim sim(nh, rules);
+  RosSim sim(nh, rules, patience(pnh));
   Reporter reporter(nh, sim);
   connect(planner, sim, reporter, listeners);
   int episodes = 1;

@@ -3,18 +3,9 @@
 #include <stdexcept>
 
 #include "msg_util.h"
+#include "patient_call.h"
 
 namespace gcp::agent {
-namespace {
-/// Persistent clients (one connection per service); reconnect once if planner_node was restarted.
-template <class Srv>
-bool call(ros::ServiceClient& client, Srv& srv, const char* name) {
-  if (client.isValid() && client.call(srv)) return true;
-  ros::NodeHandle nh;
-  client = nh.serviceClient<Srv>(name, true);
-  return client.waitForExistence(ros::Duration(5.0)) && client.call(srv);
-}
-}  // namespace
 
 core::PlanResult toPlanResult(const gcp_msgs::PlanPath::Response& res, int goal_dim) {
   core::PlanResult r;
@@ -36,19 +27,15 @@ core::Matrix toFirstGoals(const gcp_msgs::NextGoals::Response& res, Eigen::Index
   return Eigen::Map<const core::Matrix>(res.first_goals.data(), goal_dim, queries);
 }
 
-RosPlanner::RosPlanner(ros::NodeHandle& nh, int goal_dim)
-    : goal_dim_(goal_dim), plan_(nh.serviceClient<gcp_msgs::PlanPath>("plan_path", true)),
+RosPlanner::RosPlanner(ros::NodeHandle& nh, int goal_dim, const Patience& patience)
+    : goal_dim_(goal_dim), patience_(patience), plan_(nh.serviceClient<gcp_msgs::PlanPath>("plan_path", true)),
       next_(nh.serviceClient<gcp_msgs::NextGoals>("next_goals", true)) {}
 
 core::PlanResult RosPlanner::plan(const Eigen::Ref<const core::Vector>& from, const Eigen::Ref<const core::Vector>& goal) const {
   gcp_msgs::PlanPath srv;
   srv.request.achieved_goal = floats(from);
   srv.request.final_goal = floats(goal);
-  core::PlanResult r;
-  if (!call(plan_, srv, "plan_path")) {
-    r.message = "plan_path service call failed (is planner_node running?)";
-    return r;
-  }
+  callPatiently(plan_, srv, "plan_path", "planner_node", patience_);  // a planner that is down is waited for, not a refusal
   return toPlanResult(srv.response, goal_dim_);
 }
 
@@ -57,7 +44,7 @@ core::Matrix RosPlanner::firstGoals(const core::Matrix& from, const core::Matrix
   srv.request.goal_dim = static_cast<std::uint32_t>(goal_dim_);
   srv.request.achieved_goals = floats(from);
   srv.request.final_goals = floats(final_goals);
-  if (!call(next_, srv, "next_goals")) throw std::runtime_error("next_goals service call failed (is planner_node running?)");
+  callPatiently(next_, srv, "next_goals", "planner_node", patience_);
   return toFirstGoals(srv.response, from.cols(), goal_dim_);
 }
 

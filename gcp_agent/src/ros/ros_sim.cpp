@@ -9,7 +9,7 @@
 
 namespace gcp::agent {
 
-RosSim::RosSim(ros::NodeHandle& nh, const core::Env& rules) : rules_(rules) {
+RosSim::RosSim(ros::NodeHandle& nh, const core::Env& rules, const Patience& patience) : rules_(rules), patience_(patience) {
   action_pub_ = nh.advertise<gcp_msgs::Action>("action", 10);
   state_sub_ = nh.subscribe("state", 100, &RosSim::onState, this, ros::TransportHints().tcpNoDelay());
   reset_ = nh.serviceClient<gcp_msgs::Reset>("reset", true);
@@ -74,7 +74,9 @@ core::StepResult RosSim::finish() {
 core::EpisodeStart RosSim::start(gcp_msgs::Reset::Request req) {
   gcp_msgs::Reset srv;
   srv.request = std::move(req);
-  if (!reset_.call(srv)) throw std::runtime_error("sim_node's reset service call failed (is sim_node running?)");
+  callPatiently(reset_, srv, "reset", "sim_node", patience_);
+  // a sim_node that came back has new topic connections: wait for them, or its first state is lost
+  if (action_pub_.getNumSubscribers() == 0 || state_sub_.getNumPublishers() == 0) connect(patience_.total_s);
   if (!srv.response.success) throw core::UsageError("sim_node refused the reset: " + srv.response.message);
   last_ = srv.response.state;
   return toEpisodeStart(last_, rules_);
@@ -94,9 +96,10 @@ gcp_msgs::State RosSim::next(std::uint32_t episode, std::uint32_t step) {
       states_.pop_front();
       if (s.episode == episode && s.step == step) return s;
     }
-    if (!cv_.wait_for(l, std::chrono::seconds(10), [&] { return !states_.empty() || !ros::ok(); }) || !ros::ok())
-      throw std::runtime_error("no state for episode " + std::to_string(episode) + " step " + std::to_string(step) +
-                               " within 10 s (is sim_node running in lockstep mode?)");
+    const auto wait = std::chrono::duration<double>(patience_.state_s);
+    if (!cv_.wait_for(l, wait, [&] { return !states_.empty() || !ros::ok(); }) || !ros::ok())
+      throw core::SourceLost("sim_node sent no state for episode " + std::to_string(episode) + " step " + std::to_string(step) +
+                             " within " + std::to_string(static_cast<int>(patience_.state_s)) + " s (did it die or stop?)");
   }
 }
 

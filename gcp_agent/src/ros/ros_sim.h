@@ -10,6 +10,7 @@
 
 #include "gcp_core/env/env.h"
 #include "gcp_core/train/step_source.h"
+#include "patient_call.h"
 
 namespace gcp::agent {
 
@@ -24,7 +25,9 @@ core::EpisodeStart toEpisodeStart(const gcp_msgs::State& s, const core::Env& rul
 class RosSim : public core::StepSource {
  public:
   /// `rules`: the same environment as sim_node's, for the sizes its states must have.
-  RosSim(ros::NodeHandle& nh, const core::Env& rules);
+  /// A reset that fails or times out is retried until sim_node answers again (`patience`); a state that does not
+  /// come within patience.state_s ends the step with core::SourceLost.
+  RosSim(ros::NodeHandle& nh, const core::Env& rules, const Patience& patience = {});
   /// Wait until sim_node serves reset and both topics are connected; throws after `seconds`.
   void connect(double seconds);
 
@@ -43,6 +46,7 @@ class RosSim : public core::StepSource {
   gcp_msgs::State next(std::uint32_t episode, std::uint32_t step);
 
   const core::Env& rules_;
+  Patience patience_;
   ros::Publisher action_pub_;
   ros::Subscriber state_sub_;
   ros::ServiceClient reset_;

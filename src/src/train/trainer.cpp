@@ -48,10 +48,7 @@ void Trainer::run(const std::string& out, std::ostream& log, const RunOptions& o
   log_prefix_ = options.log_prefix;
   TrainProgress progress;
   EpisodeTally tally;
-  std::optional<StateReader> state;
-  if (options.resume) state.emplace(restore(out, log, options.log_prefix, progress, tally));
-  if (!options.resume) prepareFolder(out, options.overwrite);
-  if (!options.resume) std::ofstream(dir / "config.yaml") << config_.toYaml() << "\n";
+  std::optional<StateReader> state = openFolder(out, log, options, progress, tally);
   StateReader* r = state ? &*state : nullptr;
   Logs logs{TrainCsv(dir / "train.csv", r), EvalLog(dir, config_.env, config_.agent, r),
             TransitionsCsv(options.transitions || r != nullptr ? dir / "transitions.csv" : fs::path(), r)};
@@ -79,7 +76,12 @@ void Trainer::run(const std::string& out, std::ostream& log, const RunOptions& o
     driver.send(action);
     // the update sees only finished episodes, none of which this step can change
     if (step + 1 > config_.random_steps && buffer_->transitions() > 0) learn(logs.train, progress);
-    const StepResult& res = driver.receive(options.observer);
+    if (!receive(driver, options.observer, step)) {  // the simulator was lost: this step again, in a new episode
+      in_episode = false;
+      --step;
+      continue;
+    }
+    const StepResult& res = driver.last();
     logs.transitions.write(step, tally.episode, writer.length(), obs, ag, bg, fg, action, res, driver.achievedGoal());
     writer.add(action, bg, fg, res, driver.achievedGoal());
     tally.add(res, *env_);
@@ -98,6 +100,14 @@ void Trainer::run(const std::string& out, std::ostream& log, const RunOptions& o
   }
   if (config_.steps % config_.eval_every != 0) evaluateAt(config_.steps);
   saveResume(out, progress, tally, logs);  // a resume of a finished run has nothing left to do
+}
+
+std::optional<StateReader> Trainer::openFolder(const std::string& out, std::ostream& log, const RunOptions& options,
+                                               TrainProgress& progress, EpisodeTally& tally) {
+  if (options.resume) return restore(out, log, options.log_prefix, progress, tally);
+  prepareFolder(out, options.overwrite);
+  std::ofstream(fs::path(out) / "config.yaml") << config_.toYaml() << "\n";
+  return std::nullopt;
 }
 
 void Trainer::prepareFolder(const std::string& out, bool overwrite) const {
@@ -196,6 +206,18 @@ void Trainer::finishEpisode(const EpisodeTally& tally, const EpisodeDriver& driv
   }
   csv.episode(tally.ret, tally.success, writer.length(), driver.tracker().switches());
   buffer_->add(writer.finish());
+}
+
+bool Trainer::receive(EpisodeDriver& driver, TrainObserver* observer, long step) {
+  try {
+    driver.receive(observer);
+    return true;
+  } catch (const SourceLost& e) {
+    if (log_ != nullptr)
+      *log_ << "[" << log_prefix_ << "] warning: " << e.what() << " at step " << step
+            << "; the episode in progress is dropped and a new one started when the simulator answers" << std::endl;
+    return false;
+  }
 }
 
 void Trainer::startEpisode(EpisodeTally& tally, EpisodeDriver& driver, EpisodeWriter& writer, TrainCsv& csv) {

@@ -34,6 +34,8 @@ class EpisodeDriver {
   /// (the observer hears of the switch).
   const StepResult& receive(TrainObserver* observer = nullptr);
 
+  /// The result of the last step received.
+  const StepResult& last() const { return last_; }
   bool ended() const { return ended_; }
   /// True when the last step switched bg.
   bool switched() const { return switched_; }

@@ -1,11 +1,19 @@
 #pragma once
 #include <cmath>
+#include <stdexcept>
 
 #include "gcp_core/agent/goal_tracker.h"
 #include "gcp_core/env/env.h"
 #include "gcp_core/sac/sac.h"
 
 namespace gcp::core {
+
+/// The simulator stopped answering in the middle of an episode (a sim_node that died, or stalls): the trainer drops
+/// the episode in progress and starts another, which a source waits for its simulator to serve.
+class SourceLost : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
 
 /// The first state of a training episode, as the simulator reports it.
 struct EpisodeStart {
@@ -24,7 +32,7 @@ class StepSource {
   virtual EpisodeStart resetTo(const EvalCase& c) = 0;
   /// Hand the action of the current state to the simulator.
   virtual void begin(const Vector& action) = 0;
-  /// The result of the step begun last.
+  /// The result of the step begun last; throws SourceLost when the simulator does not answer.
   virtual StepResult finish() = 0;
 };
 

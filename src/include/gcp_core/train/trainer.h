@@ -1,6 +1,7 @@
 #pragma once
 #include <iosfwd>
 #include <memory>
+#include <optional>
 #include <set>
 #include <string>
 
@@ -84,9 +85,14 @@ class Trainer {
                      TrainProgress& progress);
   /// A training episode's start; where the planner refuses its start and goal, noted, and another is drawn.
   void startEpisode(EpisodeTally& tally, EpisodeDriver& driver, EpisodeWriter& writer, TrainCsv& csv);
+  /// The driver's receive(); false (logged) where the source lost its simulator.
+  bool receive(EpisodeDriver& driver, TrainObserver* observer, long step);
   /// Log the first planner refusal of each kind (episode start, acting, HER's bg') with its query.
   void noteRefusal(const std::string& kind, const std::string& message);
   struct Logs;
+  /// A fresh folder (prepareFolder, config.yaml), or the resume state of the run in it (options.resume).
+  std::optional<StateReader> openFolder(const std::string& out, std::ostream& log, const RunOptions& options, TrainProgress& progress,
+                                        EpisodeTally& tally);
   /// Refuse a folder that holds a run unless `overwrite`; then clear the state files of the run it replaces.
   void prepareFolder(const std::string& out, bool overwrite) const;
   /// resume.bin of `out` (or resume.bin.prev, with a warning, where the first is missing or damaged), checked
