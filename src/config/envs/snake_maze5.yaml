@@ -79,3 +79,10 @@ train:
   random_steps: 5000
   eval_every: 2500
   eval_episodes: 10
+  # Ours, not the paper's (issue 10; docs/results/snake_maze5.md): five-step TD targets, and the target clipped to 1
+  # where bg = fg. With the paper's one-step targets, GCP-2 reaches 1.0 and then stalls at rest beside the final
+  # goal, valuing that state above any return two goals can pay; these two together held 1.0 on all ten seeds.
+  # src/config/ablations/paper_targets.yaml restores the paper's targets.
+  n_step: 5
+  her:
+    clip_final: true
