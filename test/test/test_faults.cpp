@@ -60,13 +60,13 @@ TEST(Faults, KilledSimPlannerAndAgentAreSurvivedAndTheRunFinishesItsBudget) {
   int steps = 0;
   ASSERT_TRUE(ros::param::get("~out", out));
   ASSERT_TRUE(ros::param::get("~steps", steps));
+  // statuses come at 1 Hz, which is hundreds of steps here: the kills are thousands of steps apart
   ASSERT_TRUE(waitStep(watch, 1000, 120)) << "the agent did not train past step 1000";
   killNode("sim_node", "sim");
-  ASSERT_TRUE(waitStep(watch, stepNow(watch) + 500, 120)) << "no progress after sim_node was killed and respawned";
+  ASSERT_TRUE(waitStep(watch, 4000, 120)) << "no progress to step 4000 after sim_node was killed and respawned";
   killNode("planner_node", "planner");
-  ASSERT_TRUE(waitStep(watch, stepNow(watch) + 500, 120)) << "no progress after planner_node was killed and respawned";
-  ASSERT_TRUE(waitStep(watch, 3100, 120));  // past the evaluation at 3000, so a resume state exists
-  killNode("agent_node", "agent");
+  ASSERT_TRUE(waitStep(watch, 7000, 120)) << "no progress to step 7000 after planner_node was killed and respawned";
+  killNode("agent_node", "agent");  // after several evaluations, so a resume state exists
   ASSERT_TRUE(watch.waitDone(300)) << "the respawned agent did not finish";
   EXPECT_EQ(watch.status()->steps, static_cast<std::uint64_t>(steps));
   ros::WallDuration(1.0).sleep();  // the last /rosout messages
