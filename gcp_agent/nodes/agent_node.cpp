@@ -84,7 +84,6 @@ YAML::Node overridesFromParams(ros::NodeHandle& pnh) {
   return over;
 }
 
-/// The planner_node client, or nullptr for the core planner in this process (~planner local).
 /// ~resume: true, false, or auto (resume where the folder has a resume.bin).
 bool resumeWanted(ros::NodeHandle& pnh, const std::string& run) {
   XmlRpc::XmlRpcValue v;
@@ -95,19 +94,22 @@ bool resumeWanted(ros::NodeHandle& pnh, const std::string& run) {
   throw core::UsageError("~resume must be true, false or auto");
 }
 
-/// ~call_timeout and ~wait_limit.
+/// ~call_timeout, ~wait_limit and ~state_timeout.
 Patience patience(const ros::NodeHandle& pnh) {
   Patience p;
   pnh.param("call_timeout", p.call_s, p.call_s);
   pnh.param("wait_limit", p.total_s, p.total_s);
   pnh.param("state_timeout", p.state_s, p.state_s);
-  if (!(p.call_s > 0) || !(p.total_s > 0)) throw core::UsageError("~call_timeout and ~wait_limit must be > 0 seconds");
+  if (!(p.call_s > 0) || !(p.total_s > 0) || !(p.state_s > 0))
+    throw core::UsageError("~call_timeout, ~wait_limit and ~state_timeout must be > 0 seconds");
   return p;
 }
 
-std::unique_ptr<core::Planner> remotePlanner(ros::NodeHandle& nh, const std::string& planner, const core::TrainConfig& cfg) {
+/// The planner_node client, or nullptr for the core planner in this process (~planner local).
+std::unique_ptr<core::Planner> remotePlanner(ros::NodeHandle& nh, const std::string& planner, const core::TrainConfig& cfg,
+                                             const Patience& wait) {
   if (planner != "service") return nullptr;
-  return std::make_unique<RosPlanner>(nh, core::makeEnv(cfg.env_config)->goalDim(), patience(ros::NodeHandle("~")));
+  return std::make_unique<RosPlanner>(nh, core::makeEnv(cfg.env_config)->goalDim(), wait);
 }
 
 /// Wait for planner_node's services (when used), sim_node and the listeners asked for.
@@ -134,7 +136,8 @@ void train(ros::NodeHandle& nh, ros::NodeHandle& pnh, const std::string& planner
                                      : core::TrainConfig::resolve(env, agent, overridesFromParams(pnh));
   core::selectPlanner(cfg.env_config, planner_type);  // the local planner's type (graph | line | ompl)
   const std::unique_ptr<core::Env> rules = core::makeEnv(cfg.env_config);  // goal reached and failure: the simulator's rules
-  RosSim sim(nh, *rules, patience(pnh));
+  const Patience wait = patience(pnh);
+  RosSim sim(nh, *rules, wait);
   Reporter reporter(nh, sim);
   connect(planner, sim, reporter, listeners);
   ROS_INFO("agent_node: training %s on %s, seed %lu, %ld steps -> %s (planner: %s)", cfg.agent.c_str(), cfg.env.c_str(),
@@ -145,7 +148,7 @@ void train(ros::NodeHandle& nh, ros::NodeHandle& pnh, const std::string& planner
   opt.observer = &reporter;
   opt.log_prefix = "agent_node";
   pnh.param("transitions", opt.transitions, false);
-  core::train(cfg, remotePlanner(nh, planner, cfg), run, log, opt);
+  core::train(cfg, remotePlanner(nh, planner, cfg, wait), run, log, opt);
   reporter.publish(true);
   ROS_INFO("agent_node: done: %s/eval.csv (success_rate %g at step %ld), %lu goal switches published", run.c_str(),
            reporter.progress().success_rate, cfg.steps, static_cast<unsigned long>(reporter.switches()));
@@ -159,9 +162,10 @@ void execute(ros::NodeHandle& nh, ros::NodeHandle& pnh, const std::string& plann
     throw core::UsageError(run + " has no config.yaml; is it a gcp_train run folder?");
   core::TrainConfig probe = core::TrainConfig::fromYaml(core::loadYamlFile(run + "/config.yaml"));
   core::selectPlanner(probe.env_config, planner_type);
-  core::LoadedRun loaded = core::loadRun(run, "latest", planner_type, remotePlanner(nh, planner, probe));
+  const Patience wait = patience(pnh);
+  core::LoadedRun loaded = core::loadRun(run, "latest", planner_type, remotePlanner(nh, planner, probe, wait));
   const core::Env& rules = *loaded.env;
-  RosSim sim(nh, rules, patience(pnh));
+  RosSim sim(nh, rules, wait);
   Reporter reporter(nh, sim);
   connect(planner, sim, reporter, listeners);
   int episodes = 1;
