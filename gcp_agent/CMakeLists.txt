@@ -29,6 +29,12 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_definitions(gcp_agent_cli_tests PRIVATE GCP_TRAIN="$<TARGET_FILE:gcp_train>" GCP_EVAL="$<TARGET_FILE:gcp_eval>"
                              GCP_PROBE="$<TARGET_FILE:gcp_probe>")
   add_dependencies(gcp_agent_cli_tests gcp_train gcp_eval gcp_probe)
+  # issue 12's table of bad inputs to the tools (test/bad_inputs.yaml)
+  catkin_add_gtest(gcp_bad_input_tests test/test_bad_inputs.cpp)
+  target_link_libraries(gcp_bad_input_tests gtest_main yaml-cpp)
+  target_compile_definitions(gcp_bad_input_tests PRIVATE GCP_TRAIN="$<TARGET_FILE:gcp_train>" GCP_EVAL="$<TARGET_FILE:gcp_eval>"
+                             GCP_PROBE="$<TARGET_FILE:gcp_probe>" GCP_BAD_INPUTS="${CMAKE_CURRENT_SOURCE_DIR}/test/bad_inputs.yaml")
+  add_dependencies(gcp_bad_input_tests gcp_train gcp_eval gcp_probe)
   # the ROS adapters' message conversions, without a master
   catkin_add_gtest(gcp_ros_adapter_tests test/test_ros_adapters.cpp)
   gcp_link(gcp_ros_adapter_tests)

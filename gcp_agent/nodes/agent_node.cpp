@@ -37,6 +37,7 @@
 #include "gcp_core/train/run_folder.h"
 #include "gcp_core/train/trainer.h"
 #include "gcp_core/util/allocator.h"
+#include "gcp_core/util/strict_param.h"
 #include "gcp_core/util/yaml_util.h"
 #include "reporter.h"
 #include "ros_planner.h"
@@ -64,11 +65,11 @@ YAML::Node toYaml(XmlRpc::XmlRpcValue v, const std::string& name) {  // a copy: 
 /// rosparam per hyper-parameter of core::trainParams() (~steps, ~sac/gamma, ~her/mode: what <rosparam
 /// command="load"> of a config.yaml-shaped map gives), each checked as config.yaml's key is.
 YAML::Node overridesFromParams(ros::NodeHandle& pnh) {
-  std::string file;
-  YAML::Node over = pnh.getParam("config", file) ? core::loadYamlFile(file) : YAML::Node(YAML::NodeType::Map);
+  const std::string file = core::strictParam<std::string>(pnh, "config", "");
+  YAML::Node over = !file.empty() ? core::loadYamlFile(file) : YAML::Node(YAML::NodeType::Map);
   if (!over.IsMap()) throw core::UsageError("~config file " + file + " must hold a YAML map");
-  std::string her;
-  if (pnh.getParam("her", her)) over["her"]["mode"] = her;  // the older name of ~her/mode
+  XmlRpc::XmlRpcValue her;  // the older name of ~her/mode; ~her is also the namespace of ~her/mode and the like
+  if (pnh.getParam("her", her) && her.getType() == XmlRpc::XmlRpcValue::TypeString) over["her"]["mode"] = static_cast<std::string>(her);
   for (const auto& p : core::trainParams()) {
     XmlRpc::XmlRpcValue v;
     if (p.key == "env" || p.key == "agent" || !pnh.getParam(p.rosparam(), v)) continue;
@@ -97,9 +98,9 @@ bool resumeWanted(ros::NodeHandle& pnh, const std::string& run) {
 /// ~call_timeout, ~wait_limit and ~state_timeout.
 Patience patience(const ros::NodeHandle& pnh) {
   Patience p;
-  pnh.param("call_timeout", p.call_s, p.call_s);
-  pnh.param("wait_limit", p.total_s, p.total_s);
-  pnh.param("state_timeout", p.state_s, p.state_s);
+  p.call_s = core::strictParam(pnh, "call_timeout", p.call_s);
+  p.total_s = core::strictParam(pnh, "wait_limit", p.total_s);
+  p.state_s = core::strictParam(pnh, "state_timeout", p.state_s);
   if (!(p.call_s > 0) || !(p.total_s > 0) || !(p.state_s > 0))
     throw core::UsageError("~call_timeout, ~wait_limit and ~state_timeout must be > 0 seconds");
   return p;
@@ -123,13 +124,13 @@ void connect(const std::string& planner, RosSim& sim, Reporter& reporter, int li
 }
 
 void train(ros::NodeHandle& nh, ros::NodeHandle& pnh, const std::string& planner, const std::string& planner_type, int listeners, bool linger) {
-  std::string run, env, agent;
-  if (!pnh.getParam("out", run)) throw core::UsageError("~out is required in train mode: the run folder to write");
-  pnh.param<std::string>("env", env, "dubins_hallway");
-  pnh.param<std::string>("agent", agent, "gcp2");
+  const std::string run = core::strictParam<std::string>(pnh, "out", "");
+  if (run.empty()) throw core::UsageError("~out is required in train mode: the run folder to write");
+  const std::string env = core::strictParam<std::string>(pnh, "env", "dubins_hallway");
+  const std::string agent = core::strictParam<std::string>(pnh, "agent", "gcp2");
   core::RunOptions opt;
   opt.resume = resumeWanted(pnh, run);
-  pnh.param("force", opt.overwrite, false);
+  opt.overwrite = core::strictParam(pnh, "force", false);
   const std::string saved = run + "/config.yaml";
   if (opt.resume && !std::filesystem::exists(saved)) throw core::UsageError("~resume: " + run + " has no config.yaml; is it a run folder?");
   core::TrainConfig cfg = opt.resume ? core::TrainConfig::fromYaml(core::loadYamlFile(saved))
@@ -147,7 +148,7 @@ void train(ros::NodeHandle& nh, ros::NodeHandle& pnh, const std::string& planner
   opt.source = &sim;
   opt.observer = &reporter;
   opt.log_prefix = "agent_node";
-  pnh.param("transitions", opt.transitions, false);
+  opt.transitions = core::strictParam(pnh, "transitions", false);
   core::train(cfg, remotePlanner(nh, planner, cfg, wait), run, log, opt);
   reporter.publish(true);
   ROS_INFO("agent_node: done: %s/eval.csv (success_rate %g at step %ld), %lu goal switches published", run.c_str(),
@@ -156,8 +157,8 @@ void train(ros::NodeHandle& nh, ros::NodeHandle& pnh, const std::string& planner
 }
 
 void execute(ros::NodeHandle& nh, ros::NodeHandle& pnh, const std::string& planner, const std::string& planner_type, int listeners, bool linger) {
-  std::string run;
-  if (!pnh.getParam("run", run)) throw core::UsageError("~run is required in execute mode: a run folder written by gcp_train");
+  const std::string run = core::strictParam<std::string>(pnh, "run", "");
+  if (run.empty()) throw core::UsageError("~run is required in execute mode: a run folder written by gcp_train");
   if (!std::filesystem::exists(std::filesystem::path(run) / "config.yaml"))
     throw core::UsageError(run + " has no config.yaml; is it a gcp_train run folder?");
   core::TrainConfig probe = core::TrainConfig::fromYaml(core::loadYamlFile(run + "/config.yaml"));
@@ -165,19 +166,17 @@ void execute(ros::NodeHandle& nh, ros::NodeHandle& pnh, const std::string& plann
   const Patience wait = patience(pnh);
   core::LoadedRun loaded = core::loadRun(run, "latest", planner_type, remotePlanner(nh, planner, probe, wait));
   const core::Env& rules = *loaded.env;
+  const int episodes = core::strictParam(pnh, "episodes", 1);  // every parameter is checked before the waiting starts
+  // watching a policy: its mean action; false samples as the paper's evaluation does
+  const bool deterministic = core::strictParam(pnh, "deterministic", true);
+  if (episodes < 1) throw core::UsageError("~episodes must be >= 1, got " + std::to_string(episodes));
+  const std::string case_file = core::strictParam<std::string>(pnh, "cases", "");
+  const auto cases = !case_file.empty() ? core::readCases(case_file, rules) : rules.evalCases();
+  const std::string out = core::strictParam<std::string>(pnh, "out", "");
   RosSim sim(nh, rules, wait);
   Reporter reporter(nh, sim);
   connect(planner, sim, reporter, listeners);
-  int episodes = 1;
-  pnh.param("episodes", episodes, 1);
-  bool deterministic = true;  // watching a policy: its mean action; false samples as the paper's evaluation does
-  pnh.param("deterministic", deterministic, true);
-  if (episodes < 1) throw core::UsageError("~episodes must be >= 1, got " + std::to_string(episodes));
-  std::string case_file;
-  const auto cases = pnh.getParam("cases", case_file) && !case_file.empty() ? core::readCases(case_file, rules) : rules.evalCases();
   core::Rng rng = core::RunRngs::eval(loaded.config.seed, loaded.step, deterministic);
-  std::string out;
-  pnh.param<std::string>("out", out, "");
   std::vector<core::EpisodeOutcome> outcomes;
   int ok = 0, total = 0;
   for (std::size_t ci = 0; ci < cases.size() && ros::ok(); ++ci)
@@ -206,13 +205,11 @@ void execute(ros::NodeHandle& nh, ros::NodeHandle& pnh, const std::string& plann
 }
 
 void runNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
-  std::string mode, planner, planner_type;
-  int listeners = 0;
-  pnh.param<std::string>("mode", mode, "execute");
-  pnh.param<std::string>("planner", planner, "service");
-  pnh.param<std::string>("planner_type", planner_type, "");
-  pnh.param("listeners", listeners, 0);
-  const bool linger = pnh.param("linger", false);
+  const auto mode = core::strictParam<std::string>(pnh, "mode", "execute");
+  const auto planner = core::strictParam<std::string>(pnh, "planner", "service");
+  const auto planner_type = core::strictParam<std::string>(pnh, "planner_type", "");
+  const int listeners = core::strictParam(pnh, "listeners", 0);
+  const bool linger = core::strictParam(pnh, "linger", false);
   if (mode != "train" && mode != "execute") throw core::UsageError("~mode must be train or execute, got '" + mode + "'");
   if (planner != "service" && planner != "local") throw core::UsageError("~planner must be service or local, got '" + planner + "'");
   if (mode == "train")

@@ -81,7 +81,7 @@ int main(int argc, char** argv) {
     const fs::path out = args.get("out", (run / ("eval_" + (args.has("cases") ? fs::path(args.get("cases")).stem().string() : "set") +
                                                  (planner.empty() ? "" : "_" + planner)))
                                              .string());
-    fs::create_directories(out);
+    core::makeFolder(out.string(), "output folder");
 
     std::vector<core::EpisodeOutcome> outcomes;
     // the stream of the run's own evaluation at this step: on the run's evaluation set, the same figures as eval.csv

@@ -55,7 +55,7 @@ int main(int argc, char** argv) {
     if (args.has("resume")) return resume(args);
     if (!args.has("out")) throw core::UsageError("--out DIR is required (the run folder to write)");
     YAML::Node over = args.has("config") ? core::loadYamlFile(args.get("config")) : YAML::Node(YAML::NodeType::Map);
-    if (!over.IsMap()) throw core::UsageError("--config file must hold a YAML map");
+    if (!over.IsMap()) throw core::UsageError("--config " + args.get("config") + " must hold a YAML map of overrides (keys as in config.yaml)");
     if (args.has("her")) over["her"]["mode"] = args.get("her");
     for (const auto& p : core::trainParams()) {
       if (!args.has(p.flag()) || p.key == "env" || p.key == "agent") continue;

@@ -1,3 +1,4 @@
+
 // planner_node: the planner of an environment of gcp_core behind two services.
 //   ~env (string, default dubins_hallway): environment whose YAML names the planner and the map
 //   ~planner_type (string, default ""): graph | line | ompl instead of the YAML's planner.type
@@ -13,6 +14,7 @@
 #include <cmath>
 
 #include "gcp_core/env/registry.h"
+#include "gcp_core/util/strict_param.h"
 
 namespace gcp::planner {
 
@@ -20,11 +22,10 @@ namespace gcp::planner {
 class PlannerRos {
  public:
   PlannerRos(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
-    pnh.param<std::string>("env", env_name_, "dubins_hallway");
-    pnh.param<std::string>("frame_id", frame_, "world");
+    env_name_ = core::strictParam<std::string>(pnh, "env", "dubins_hallway");
+    frame_ = core::strictParam<std::string>(pnh, "frame_id", "world");
     YAML::Node cfg = core::loadEnvConfig(env_name_);
-    std::string type;
-    pnh.param<std::string>("planner_type", type, "");
+    const std::string type = core::strictParam<std::string>(pnh, "planner_type", "");
     core::selectPlanner(cfg, type);
     env_ = core::makeEnv(cfg);
     planner_ = core::makePlanner(cfg, *env_);

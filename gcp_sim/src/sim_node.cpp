@@ -23,6 +23,7 @@
 #include "gcp_core/env/grid_map.h"
 #include "gcp_core/env/registry.h"
 #include "gcp_core/util/run_rngs.h"
+#include "gcp_core/util/strict_param.h"
 
 namespace gcp::sim {
 
@@ -30,20 +31,17 @@ namespace gcp::sim {
 class SimRos {
  public:
   SimRos(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
-    std::string env_name, mode;
-    int seed = 0;
-    pnh.param<std::string>("env", env_name, "dubins_hallway");
-    pnh.param<std::string>("mode", mode, "lockstep");
-    pnh.param<std::string>("frame_id", frame_, "world");
-    pnh.param("seed", seed, 0);
-    double rate = 10;
-    pnh.param("rate", rate, 10.0);
+    const std::string env_name = core::strictParam<std::string>(pnh, "env", "dubins_hallway");
+    const std::string mode = core::strictParam<std::string>(pnh, "mode", "lockstep");
+    frame_ = core::strictParam<std::string>(pnh, "frame_id", "world");
+    const int seed = core::strictParam(pnh, "seed", 0);
+    const double rate = core::strictParam(pnh, "rate", 10.0);
     if (mode != "lockstep" && mode != "realtime") throw core::UsageError("~mode must be lockstep or realtime, got '" + mode + "'");
     if (seed < 0) throw core::UsageError("~seed must be >= 0");
     if (!(rate > 0)) throw core::UsageError("~rate must be positive");
     realtime_ = mode == "realtime";
     env_ = core::makeEnv(core::loadEnvConfig(env_name));
-    pnh.param("dt", dt_, env_->stepSeconds());
+    dt_ = core::strictParam(pnh, "dt", env_->stepSeconds());
     if (!(dt_ > 0)) throw core::UsageError("~dt must be positive");
     rng_ = core::RunRngs(static_cast<std::uint64_t>(seed)).env;
     state_pub_ = nh.advertise<gcp_msgs::State>("state", 10);

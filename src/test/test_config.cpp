@@ -7,6 +7,7 @@
 
 #include "gcp_core/env/registry.h"
 #include "gcp_core/train/train_config.h"
+#include "gcp_core/util/strict_param.h"
 
 using namespace gcp::core;
 
@@ -138,4 +139,32 @@ TEST(Registry, TablesBuildEveryShippedEnvironmentAndTheLaunchDocsNameEveryPlanne
     selectPlanner(c, p.name);
     EXPECT_EQ(makePlanner(c, *env)->goalDim(), 2) << p.name;
   }
+}
+
+namespace {
+/// A parameter server of one parameter, typed as ROS's XML-RPC values are: getParam fails on another type.
+struct OneParam {
+  std::string name, text;
+  bool is_int;
+  bool hasParam(const std::string& n) const { return n == name; }
+  bool getParam(const std::string& n, int& v) const {
+    if (n != name || !is_int) return false;
+    v = std::stoi(text);
+    return true;
+  }
+  bool getParam(const std::string& n, std::string& v) const {
+    if (n != name || is_int) return false;
+    v = text;
+    return true;
+  }
+};
+}  // namespace
+
+TEST(StrictParam, UnsetGivesTheDefaultSetGivesTheValueAndTheWrongTypeIsAnErrorNamingIt) {
+  const OneParam seed{"seed", "abc", false};  // _seed:=abc
+  EXPECT_EQ(strictParam(seed, "episodes", 3), 3);
+  EXPECT_EQ(messageOf([&] { strictParam(seed, "seed", 0); }).rfind("~seed has the wrong type: expected an integer", 0), 0u);
+  const OneParam good{"seed", "7", true};
+  EXPECT_EQ(strictParam(good, "seed", 0), 7);
+  EXPECT_NE(messageOf([&] { strictParam<std::string>(good, "seed", ""); }).find("expected a string"), std::string::npos);
 }

@@ -6,56 +6,20 @@
 #include <gtest/gtest.h>
 #include <ros/ros.h>
 
-#include <atomic>
 #include <cmath>
-#include <mutex>
 
 #include "gcp_core/env/dubins_hallway.h"
 #include "gcp_core/env/registry.h"
+#include "sim_client.h"
 
 using namespace gcp;
 
-namespace {
-struct Client {
-  ros::NodeHandle nh;
-  ros::Publisher pub = nh.advertise<gcp_msgs::Action>("action", 10);
-  std::mutex m;
-  std::vector<gcp_msgs::State> states;
-  ros::Subscriber sub = nh.subscribe<gcp_msgs::State>("state", 100, [this](const gcp_msgs::StateConstPtr& s) {
-    std::lock_guard<std::mutex> l(m);
-    states.push_back(*s);
-  });
-
-  std::size_t count() {
-    std::lock_guard<std::mutex> l(m);
-    return states.size();
-  }
-  gcp_msgs::State last() {
-    std::lock_guard<std::mutex> l(m);
-    return states.back();
-  }
-  /// Wait until `n` states arrived or the timeout passed; then a little longer to catch extra ones.
-  std::size_t waitFor(std::size_t n, double timeout = 3.0) {
-    const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(timeout);
-    while (count() < n && ros::WallTime::now() < end) ros::WallDuration(0.005).sleep();
-    ros::WallDuration(0.2).sleep();
-    return count();
-  }
-  void send(std::uint32_t episode, std::uint32_t step, std::vector<float> values) {
-    gcp_msgs::Action a;
-    a.episode = episode;
-    a.step = step;
-    a.values = std::move(values);
-    pub.publish(a);
-  }
-};
-}  // namespace
+using Client = gcp::test::SimClient;
 
 TEST(SimLockstep, EachActionIsAnsweredByExactlyOneState) {
   ASSERT_TRUE(ros::service::waitForService("reset", ros::Duration(20)));
   Client c;
-  for (int i = 0; i < 100 && c.pub.getNumSubscribers() == 0; ++i) ros::WallDuration(0.05).sleep();
-  ASSERT_GT(c.pub.getNumSubscribers(), 0u);
+  ASSERT_TRUE(c.connected());
   gcp_msgs::Reset reset;
   reset.request.use_eval_case = true;
   reset.request.eval_case = 4;  // straight down the hallway

@@ -28,22 +28,22 @@ DubinsHallway::DubinsHallway(const YAML::Node& c) {
   map_ = GridMap(as<std::string>(need(m, "grid", "env.map"), "env.map.grid"),
                  m["cell_size"] ? as<double>(m["cell_size"], "env.map.cell_size") : 1.0);
   const auto d = need(c, "dynamics", "env");
-  speed_ = as<double>(need(d, "speed", "env.dynamics"), "env.dynamics.speed");
-  turn_ = as<double>(need(d, "max_turn_rate", "env.dynamics"), "env.dynamics.max_turn_rate");
-  substeps_ = as<int>(need(d, "substeps", "env.dynamics"), "env.dynamics.substeps");
-  if (substeps_ < 1) throw UsageError("env.dynamics.substeps must be >= 1");
-  radius_ = as<float>(need(c, "goal_radius", "env"), "env.goal_radius");
-  max_steps_ = as<int>(need(c, "max_episode_steps", "env"), "env.max_episode_steps");
-  margin_ = c["start_margin"] ? as<double>(c["start_margin"], "env.start_margin") : 0.1;
+  speed_ = numberIn(need(d, "speed", "env.dynamics"), "env.dynamics.speed", 0, map_.cellSize(), true);  // per step
+  turn_ = numberIn(need(d, "max_turn_rate", "env.dynamics"), "env.dynamics.max_turn_rate", 0, M_PI, true);  // rad per step
+  substeps_ = static_cast<int>(integerIn(need(d, "substeps", "env.dynamics"), "env.dynamics.substeps", 1, 1000));
+  radius_ = static_cast<float>(numberIn(need(c, "goal_radius", "env"), "env.goal_radius", 0, map_.cellSize() * map_.cols(), true));
+  max_steps_ = static_cast<int>(integerIn(need(c, "max_episode_steps", "env"), "env.max_episode_steps", 1, 10000000));
+  margin_ = c["start_margin"] ? numberIn(c["start_margin"], "env.start_margin", 0, map_.cellSize() / 2) : 0.1;
   if (c["start_heading"]) {
     const auto mode = as<std::string>(c["start_heading"], "env.start_heading");
     if (mode != "uniform" && mode != "corridor") throw UsageError("env.start_heading must be uniform or corridor, got '" + mode + "'");
     align_starts_ = mode == "corridor";
   }
-  jitter_ = c["start_heading_jitter"] ? as<double>(c["start_heading_jitter"], "env.start_heading_jitter") : 0.25;
+  jitter_ = c["start_heading_jitter"] ? numberIn(c["start_heading_jitter"], "env.start_heading_jitter", 0, M_PI) : 0.25;
   const auto e = need(c, "eval", "env");
   const Vector start = asVector(need(e, "start", "env.eval"), "env.eval.start", 3);
   for (const auto& g : need(e, "goals", "env.eval")) eval_.push_back({start, asVector(g, "env.eval.goals[i]", 2)});
+  if (eval_.empty()) throw UsageError("env.eval.goals is empty: list at least one [x, y] evaluation goal");
   for (const auto& ec : eval_) {
     if (!map_.free(ec.start[0], ec.start[1])) throw UsageError("env.eval.start " + fmt2(ec.start[0], ec.start[1]) + " is in a wall");
     if (!map_.free(ec.goal[0], ec.goal[1])) throw UsageError("env.eval goal " + fmt2(ec.goal[0], ec.goal[1]) + " is in a wall");
@@ -78,11 +78,16 @@ void DubinsHallway::reset(Rng& rng) {
   t_ = 0;
 }
 
-void DubinsHallway::resetTo(const Vector& start, const Vector& goal) {
+void DubinsHallway::checkCase(const Vector& start, const Vector& goal) const {
   if (start.size() != 3) throw UsageError("dubins_hallway start needs 3 values (x y theta), got " + std::to_string(start.size()));
   if (goal.size() != 2) throw UsageError("dubins_hallway goal needs 2 values (x y), got " + std::to_string(goal.size()));
+  if (!start.allFinite() || !goal.allFinite()) throw UsageError("dubins_hallway start and goal must be finite numbers");
   if (!map_.free(start[0], start[1])) throw UsageError("start " + fmt2(start[0], start[1]) + " is in a wall or outside the map");
   if (!map_.free(goal[0], goal[1])) throw UsageError("goal " + fmt2(goal[0], goal[1]) + " is in a wall or outside the map");
+}
+
+void DubinsHallway::resetTo(const Vector& start, const Vector& goal) {
+  checkCase(start, goal);
   x_ = start[0];
   y_ = start[1];
   th_ = start[2];

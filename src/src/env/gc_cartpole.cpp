@@ -10,27 +10,26 @@ namespace gcp::core {
 GcCartpole::GcCartpole(const YAML::Node& c) {
   name_ = as<std::string>(need(c, "name", "env"), "env.name");
   const auto p = need(c, "physics", "env");
-  auto get = [&](const char* key) { return as<double>(need(p, key, "env.physics"), std::string("env.physics.") + key); };
+  auto get = [&](const char* key) { return numberIn(need(p, key, "env.physics"), std::string("env.physics.") + key, -1e6, 1e6); };
   gravity_ = get("gravity");
   mass_cart_ = get("mass_cart");
   mass_pole_ = get("mass_pole");
   half_length_ = get("half_length");
   force_mag_ = get("force_mag");
   tau_ = get("tau");
-  substeps_ = as<int>(need(p, "substeps", "env.physics"), "env.physics.substeps");
+  substeps_ = static_cast<int>(integerIn(need(p, "substeps", "env.physics"), "env.physics.substeps", 1, 1000));
   if (!(mass_cart_ > 0) || !(mass_pole_ > 0) || !(half_length_ > 0) || !(tau_ > 0))
     throw UsageError("env.physics: masses, half_length and tau must be positive");
-  if (substeps_ < 1) throw UsageError("env.physics.substeps must be >= 1");
-  theta_max_ = as<double>(need(c, "theta_threshold_deg", "env"), "env.theta_threshold_deg") * M_PI / 180.0;
-  radius_ = as<float>(need(c, "goal_radius", "env"), "env.goal_radius");
-  max_steps_ = as<int>(need(c, "max_episode_steps", "env"), "env.max_episode_steps");
-  target_range_ = as<double>(need(c, "target_range", "env"), "env.target_range");
-  train_noise_ = c["start_noise"] ? as<double>(c["start_noise"], "env.start_noise") : 0.0;
+  theta_max_ = numberIn(need(c, "theta_threshold_deg", "env"), "env.theta_threshold_deg", 0, 90, true) * M_PI / 180.0;
+  radius_ = static_cast<float>(numberIn(need(c, "goal_radius", "env"), "env.goal_radius", 0, 1e3, true));
+  max_steps_ = static_cast<int>(integerIn(need(c, "max_episode_steps", "env"), "env.max_episode_steps", 1, 10000000));
+  target_range_ = numberIn(need(c, "target_range", "env"), "env.target_range", 0, 1e3, true);
+  train_noise_ = c["start_noise"] ? numberIn(c["start_noise"], "env.start_noise", 0, 1e3) : 0.0;
   const auto e = need(c, "eval", "env");
   const Vector start = asVector(need(e, "start", "env.eval"), "env.eval.start", 4);
   for (const auto& g : need(e, "goals", "env.eval")) eval_.push_back({start, asVector(g, "env.eval.goals[i]", 1)});
-  eval_noise_ = e["start_noise"] ? as<double>(e["start_noise"], "env.eval.start_noise") : 0.0;
-  if (target_range_ <= 0 || train_noise_ < 0 || eval_noise_ < 0) throw UsageError("env.target_range must be > 0 and start noises >= 0");
+  if (eval_.empty()) throw UsageError("env.eval.goals is empty: list at least one [x] evaluation target");
+  eval_noise_ = e["start_noise"] ? numberIn(e["start_noise"], "env.eval.start_noise", 0, 1e3) : 0.0;
   if (eval_noise_ >= theta_max_) throw UsageError("env.eval.start_noise must stay below the pole's threshold angle");
   goal_ = Vector::Zero(1);
 }
@@ -44,12 +43,16 @@ void GcCartpole::reset(Rng& rng) {
   t_ = 0;
 }
 
-void GcCartpole::resetTo(const Vector& start, const Vector& goal) {
+void GcCartpole::checkCase(const Vector& start, const Vector& goal) const {
   if (start.size() != 4) throw UsageError(name_ + " start needs 4 values (x xdot theta thetadot), got " + std::to_string(start.size()));
   if (goal.size() != 1) throw UsageError(name_ + " goal needs 1 value (target x), got " + std::to_string(goal.size()));
   if (!start.allFinite() || !goal.allFinite()) throw UsageError(name_ + " start and goal must be finite");
   if (std::abs(start[2]) > theta_max_)
     throw UsageError("start theta " + std::to_string(start[2]) + " rad is beyond the failure threshold " + std::to_string(theta_max_));
+}
+
+void GcCartpole::resetTo(const Vector& start, const Vector& goal) {
+  checkCase(start, goal);
   x_ = start[0];
   xdot_ = start[1];
   th_ = start[2];

@@ -25,15 +25,14 @@ GcHumanoid::GcHumanoid(const YAML::Node& c) {
   const mjModel* m = sim_.model();
   torso_ = sim_.bodyId("torso");
   if (m->nq < 7 || m->jnt_type[0] != mjJNT_FREE) throw UsageError(path_ + ": the humanoid's first joint must be its free root joint");
-  frame_skip_ = as<int>(need(c, "frame_skip", "env"), "env.frame_skip");
-  if (frame_skip_ < 1) throw UsageError("env.frame_skip must be >= 1");
+  frame_skip_ = static_cast<int>(integerIn(need(c, "frame_skip", "env"), "env.frame_skip", 1, 1000));
   const Vector h = asVector(need(c, "healthy_height", "env"), "env.healthy_height", 2);
   min_z_ = h[0];
   max_z_ = h[1];
   if (!(min_z_ < max_z_)) throw UsageError("env.healthy_height must be [low, high] with low < high");
   fall_reward_ = as<float>(need(c, "fall_reward", "env"), "env.fall_reward");
-  radius_ = as<float>(need(c, "goal_radius", "env"), "env.goal_radius");
-  max_steps_ = as<int>(need(c, "max_episode_steps", "env"), "env.max_episode_steps");
+  radius_ = static_cast<float>(numberIn(need(c, "goal_radius", "env"), "env.goal_radius", 0, 1e3, true));
+  max_steps_ = static_cast<int>(integerIn(need(c, "max_episode_steps", "env"), "env.max_episode_steps", 1, 10000000));
   target_range_ = as<double>(need(c, "target_range", "env"), "env.target_range");
   reset_noise_ = c["reset_noise"] ? as<double>(c["reset_noise"], "env.reset_noise") : 0.0;
   if (!(target_range_ > 0) || reset_noise_ < 0) throw UsageError("env.target_range must be > 0 and env.reset_noise >= 0");
@@ -95,10 +94,14 @@ void GcHumanoid::reset(Rng& rng) {
   place(0, 0, std::atan2(goal_[1], goal_[0]), &rng);
 }
 
-void GcHumanoid::resetTo(const Vector& start, const Vector& goal) {
+void GcHumanoid::checkCase(const Vector& start, const Vector& goal) const {
   if (start.size() != 2) throw UsageError(name_ + " start needs 2 values (torso x y), got " + std::to_string(start.size()));
   if (goal.size() != 2) throw UsageError(name_ + " goal needs 2 values (x y), got " + std::to_string(goal.size()));
   if (!start.allFinite() || !goal.allFinite()) throw UsageError(name_ + " start and goal must be finite");
+}
+
+void GcHumanoid::resetTo(const Vector& start, const Vector& goal) {
+  checkCase(start, goal);
   goal_ = goal;
   place(start[0], start[1], std::atan2(goal[1] - start[1], goal[0] - start[0]), nullptr);
 }

@@ -23,6 +23,12 @@ GridMap::GridMap(const std::string& ascii, double cell_size) : cell_(cell_size) 
     if (static_cast<int>(lines[r].size()) != cols_)
       throw UsageError("map grid row " + std::to_string(r + 1) + " has " + std::to_string(lines[r].size()) +
                        " cells, the first row has " + std::to_string(cols_));
+  for (int r = 0; r < rows_; ++r) {
+    const auto bad = lines[r].find_first_not_of("#.");
+    if (bad != std::string::npos)
+      throw UsageError("map grid row " + std::to_string(r + 1) + " has '" + lines[r][bad] + "' at column " + std::to_string(bad + 1) +
+                       ": cells are '#' (wall) or '.' (free)");
+  }
   for (int r = rows_ - 1; r >= 0; --r) cells_ += lines[r];
 }
 

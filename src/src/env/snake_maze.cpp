@@ -68,23 +68,24 @@ SnakeMaze::SnakeMaze(const YAML::Node& c) {
   const auto d = need(c, "dynamics", "env");
   const double timestep = as<double>(need(d, "timestep", "env.dynamics"), "env.dynamics.timestep");
   substeps_ = as<int>(need(d, "substeps", "env.dynamics"), "env.dynamics.substeps");
-  const double gear = as<double>(need(d, "gear", "env.dynamics"), "env.dynamics.gear");
-  const double damping = as<double>(need(d, "damping", "env.dynamics"), "env.dynamics.damping");
+  const double gear = numberIn(need(d, "gear", "env.dynamics"), "env.dynamics.gear", 0, 1e6, true);
+  const double damping = numberIn(need(d, "damping", "env.dynamics"), "env.dynamics.damping", 0, 1e6);
   max_speed_ = as<double>(need(d, "max_speed", "env.dynamics"), "env.dynamics.max_speed");
   if (!(ball_radius_ > 0) || ball_radius_ >= 0.5 * map_.cellSize()) throw UsageError("env.ball.radius must be in (0, cell_size / 2)");
   if (!(mass > 0)) throw UsageError("env.ball.mass must be positive");
   if (!(timestep > 0)) throw UsageError("env.dynamics.timestep must be positive");
   if (substeps_ < 1) throw UsageError("env.dynamics.substeps must be >= 1");
   if (!(max_speed_ > 0)) throw UsageError("env.dynamics.max_speed must be positive");
-  radius_ = as<float>(need(c, "goal_radius", "env"), "env.goal_radius");
-  max_steps_ = as<int>(need(c, "max_episode_steps", "env"), "env.max_episode_steps");
-  train_steps_ = c["train_episode_steps"] ? as<int>(c["train_episode_steps"], "env.train_episode_steps") : max_steps_;
-  if (max_steps_ < 1 || train_steps_ < 1) throw UsageError("env.max_episode_steps and env.train_episode_steps must be >= 1");
+  radius_ = static_cast<float>(numberIn(need(c, "goal_radius", "env"), "env.goal_radius", 0, map_.cellSize() * map_.cols(), true));
+  max_steps_ = static_cast<int>(integerIn(need(c, "max_episode_steps", "env"), "env.max_episode_steps", 1, 10000000));
+  train_steps_ = c["train_episode_steps"] ? static_cast<int>(integerIn(c["train_episode_steps"], "env.train_episode_steps", 1, 10000000))
+                                          : max_steps_;
   margin_ = c["start_margin"] ? as<double>(c["start_margin"], "env.start_margin") : ball_radius_;
   if (margin_ < ball_radius_) throw UsageError("env.start_margin must be at least the ball radius");
   const auto e = need(c, "eval", "env");
   const Vector start = asVector(need(e, "start", "env.eval"), "env.eval.start", 2);
   for (const auto& g : need(e, "goals", "env.eval")) eval_.push_back({start, asVector(g, "env.eval.goals[i]", 2)});
+  if (eval_.empty()) throw UsageError("env.eval.goals is empty: list at least one [x, y] evaluation goal");
   if (e["start_noise"]) start_noise_ = as<double>(e["start_noise"], "env.eval.start_noise");
   if (start_noise_ < 0) throw UsageError("env.eval.start_noise must be >= 0");
   for (const auto& ec : eval_) {
@@ -114,13 +115,18 @@ void SnakeMaze::reset(Rng& rng) {
   limit_ = train_steps_;
 }
 
-void SnakeMaze::resetTo(const Vector& start, const Vector& goal) {
+void SnakeMaze::checkCase(const Vector& start, const Vector& goal) const {
   if (start.size() != 2) throw UsageError(name_ + " start needs 2 values (x y), got " + std::to_string(start.size()));
   if (goal.size() != 2) throw UsageError(name_ + " goal needs 2 values (x y), got " + std::to_string(goal.size()));
+  if (!start.allFinite() || !goal.allFinite()) throw UsageError(name_ + " start and goal must be finite numbers");
   if (!map_.freeWithMargin(start[0], start[1], ball_radius_))
     throw UsageError("start " + fmt2(start[0], start[1]) + " is in a wall, outside the map or closer to a wall than the ball radius " +
                      std::to_string(ball_radius_));
   if (!map_.free(goal[0], goal[1])) throw UsageError("goal " + fmt2(goal[0], goal[1]) + " is in a wall or outside the map");
+}
+
+void SnakeMaze::resetTo(const Vector& start, const Vector& goal) {
+  checkCase(start, goal);
   goal_ = goal;
   place(start[0], start[1]);
 }

@@ -69,7 +69,7 @@ GraphPlanner::GraphPlanner(const GridMap& map, Matrix nodes, const std::vector<s
     : map_(map), nodes_(std::move(nodes)), edges_(edges), spacing_(goal_spacing), radius_(goal_radius), join_(join) {
   const int n = static_cast<int>(nodes_.cols());
   if (n == 0) throw UsageError("planner graph has no nodes");
-  if (!(spacing_ > 0)) throw UsageError("planner goal_spacing must be positive");
+  if (!(spacing_ > 0) || !std::isfinite(spacing_)) throw UsageError("planner goal_spacing must be a positive finite number");
   for (int i = 0; i < n; ++i)
     if (!map_.free(nodes_(0, i), nodes_(1, i)))
       throw UsageError("planner node " + std::to_string(i) + " " + formatPoint(nodes_.col(i)) + " is in a wall");
@@ -81,6 +81,7 @@ GraphPlanner::GraphPlanner(const GridMap& map, Matrix nodes, const std::vector<s
   }
   for (const auto& [a, b] : edges_) {
     if (a < 0 || b < 0 || a >= n || b >= n) throw UsageError("planner edge (" + std::to_string(a) + ", " + std::to_string(b) + ") names a missing node");
+    if (a == b) throw UsageError("planner edge (" + std::to_string(a) + ", " + std::to_string(b) + ") joins node " + std::to_string(a) + " to itself");
     if (!map_.segmentFree(nodes_(0, a), nodes_(1, a), nodes_(0, b), nodes_(1, b)))
       throw UsageError("planner edge (" + std::to_string(a) + ", " + std::to_string(b) + ") crosses a wall");
     const double d = (nodes_.col(a) - nodes_.col(b)).norm();

@@ -10,7 +10,7 @@ namespace gcp::core {
 LinePlanner::LinePlanner(int goal_dim, double goal_spacing, double goal_radius)
     : dim_(goal_dim), spacing_(goal_spacing), radius_(goal_radius) {
   if (dim_ < 1) throw UsageError("line planner needs a goal dimension >= 1");
-  if (!(spacing_ > 0)) throw UsageError("planner goal_spacing must be positive");
+  if (!(spacing_ > 0) || !std::isfinite(spacing_)) throw UsageError("planner goal_spacing must be a positive finite number");
 }
 
 LinePlanner LinePlanner::fromYaml(const YAML::Node& node, int goal_dim, double goal_radius) {

@@ -119,6 +119,10 @@ void writeResults(const std::string& path, const std::vector<EvalCase>& cases, i
 std::vector<EvalCase> readCases(const std::string& path, const Env& env) {
   std::ifstream in(path);
   if (!in) throw UsageError("cannot read case file " + path);
+  return readCases(in, path, env);
+}
+
+std::vector<EvalCase> readCases(std::istream& in, const std::string& path, const Env& env) {
   std::string line;
   if (!std::getline(in, line)) throw UsageError(path + " is empty; expected a header with columns start and goal");
   const auto header = splitCsv(line);
@@ -144,6 +148,11 @@ std::vector<EvalCase> readCases(const std::string& path, const Env& env) {
     if (c.goal.size() != env.goalDim())
       throw UsageError(where + ": goal has " + std::to_string(c.goal.size()) + " values, " + env.name() + " expects " +
                              std::to_string(env.goalDim()));
+    try {  // every case is checked before any runs, so a bad one late in the file costs nothing
+      env.checkCase(c.start, c.goal);
+    } catch (const UsageError& e) {
+      throw UsageError(where + ": " + e.what());
+    }
     cases.push_back(c);
   }
   if (cases.empty()) throw UsageError(path + " has no cases");

@@ -31,8 +31,16 @@ long loadLegacyCheckpoint(const std::string& path, Sac& sac) {
 }
 }  // namespace
 
+void makeFolder(const std::string& dir, const std::string& what) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec || !fs::is_directory(dir))
+    throw UsageError("cannot make the " + what + " " + dir + ": " + (ec ? ec.message() : "a file of that name is in the way") +
+                     "; give a folder you can write");
+}
+
 RunFolderLock::RunFolderLock(const std::string& dir) {
-  fs::create_directories(dir);
+  makeFolder(dir, "run folder");
   const std::string path = (fs::path(dir) / ".lock").string();
   fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
   if (fd_ < 0) throw UsageError("cannot open " + path + ": " + std::strerror(errno));
@@ -81,7 +89,15 @@ LoadedRun loadRun(const std::string& run, const std::string& which, const std::s
   const fs::path dir(run);
   if (!fs::exists(dir / "config.yaml")) throw UsageError(run + " has no config.yaml; is it a gcp_train run folder?");
   LoadedRun r;
-  r.config = TrainConfig::fromYaml(loadYamlFile((dir / "config.yaml").string()));
+  const std::string config = (dir / "config.yaml").string();
+  try {
+    r.config = TrainConfig::fromYaml(loadYamlFile(config));
+  } catch (const YAML::Exception& e) {
+    throw UsageError(config + " is not a run's configuration: " + e.what());
+  } catch (const UsageError& e) {
+    const std::string what = e.what();
+    throw UsageError(what.find(config) == std::string::npos ? config + ": " + what : what);
+  }
   selectPlanner(r.config.env_config, planner_type);
   Eigen::setNbThreads(r.config.threads);  // as the run's own evaluations were computed
   r.env = makeEnv(r.config.env_config);

@@ -4,6 +4,7 @@
 #include <map>
 #include <optional>
 #include <set>
+#include <sstream>
 
 #include "gcp_core/env/registry.h"
 #include "gcp_core/util/types.h"
@@ -73,6 +74,24 @@ std::function<std::string(const T&)> atLeast(T lo, const std::string& message) {
   return [lo, message](const T& v) { return v < lo ? message : std::string(); };
 }
 
+template <typename T>
+std::string text(T v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+/// A number from lo to hi (lo itself excluded when open_lo); NaN and infinities are refused, as nothing trains on
+/// them. `hint` says what the parameter is and what a sensible value looks like.
+template <typename T>
+std::function<std::string(const T&)> within(const std::string& key, T lo, T hi, const std::string& hint, bool open_lo = false) {
+  return [=](const T& v) {
+    const bool ok = (open_lo ? v > lo : v >= lo) && v <= hi;  // false for NaN
+    if (ok) return std::string();
+    return key + " must be in " + (open_lo ? "(" : "[") + text(lo) + ", " + text(hi) + "], got " + text(v) + ": " + hint;
+  };
+}
+
 /// The YAML node at a dotted key ("sac.gamma"), if the map has one.
 std::optional<YAML::Node> at(const YAML::Node& n, const std::string& key) {
   const auto dot = key.find('.');
@@ -107,6 +126,8 @@ TrainConfig parse(const YAML::Node& n) {
     if (const auto v = at(n, p.key)) p.read(c, *v);
   }
   c.her.gamma = c.sac.gamma;  // n-step sums discount with SAC's gamma
+  if (!(c.sac.log_std_min < c.sac.log_std_max))
+    throw UsageError("sac.log_std_min (" + text(c.sac.log_std_min) + ") must be below sac.log_std_max (" + text(c.sac.log_std_max) + ")");
   return c;
 }
 
@@ -135,9 +156,11 @@ std::vector<TrainParam> runParams() {
                  atLeast(1, "eval_episodes must be >= 1")),
       field<long>("buffer_capacity", "replay capacity in transitions", [](C& c) -> long& { return c.buffer_capacity; },
                   atLeast(1L, "buffer_capacity must be >= 1")),
-      field<int>("updates_per_step", "gradient updates per environment step", [](C& c) -> int& { return c.updates_per_step; }),
-      field<int>("threads", "Eigen threads for the network maths", [](C& c) -> int& { return c.threads; }, atLeast(1, "threads must be >= 1")),
-      field<double>("progress_seconds", "period of the progress line", [](C& c) -> double& { return c.progress_seconds; }),
+      field<int>("updates_per_step", "gradient updates per environment step", [](C& c) -> int& { return c.updates_per_step; },
+                 within("updates_per_step", 0, 1000, "gradient updates per environment step (the paper: 1; 0 only collects)")),
+      field<int>("threads", "Eigen threads for the network maths", [](C& c) -> int& { return c.threads; }, within("threads", 1, 256, "Eigen threads for the network maths (1 per run when two run side by side)")),
+      field<double>("progress_seconds", "period of the progress line", [](C& c) -> double& { return c.progress_seconds; },
+                    within("progress_seconds", 0.0, 86400.0, "seconds between progress lines (default 10)", true)),
   };
 }
 
@@ -189,24 +212,37 @@ std::vector<TrainParam> sacParams() {
   std::vector<TrainParam> t;
   t.push_back(field<std::vector<int>>("sac.hidden", "hidden layer sizes of actor and critics", [](C& c) -> std::vector<int>& { return c.sac.hidden; },
                                       [](const std::vector<int>& h) {
+                                        if (h.empty() || h.size() > 16)
+                                          return "sac.hidden must list 1 to 16 layer sizes, got " + std::to_string(h.size()) +
+                                                 " (the paper: [256, 256] or [512, 512])";
                                         for (int x : h)
-                                          if (x < 1) return std::string("config.sac.hidden sizes must be >= 1");
+                                          if (x < 1 || x > 16384)
+                                            return "sac.hidden sizes must be from 1 to 16384, got " + std::to_string(x) +
+                                                   " (the paper: 256 or 512)";
                                         return std::string();
                                       }));
   t.push_back(field<float>("sac.gamma", "discount factor", [](C& c) -> float& { return c.sac.gamma; },
                            [](const float& g) { return g > 0 && g < 1 ? std::string() : "sac.gamma must be in (0, 1)"; }));
-  t.push_back(field<float>("sac.actor_lr", "policy learning rate", [](C& c) -> float& { return c.sac.actor_lr; }));
-  t.push_back(field<float>("sac.critic_lr", "Q learning rate", [](C& c) -> float& { return c.sac.critic_lr; }));
-  t.push_back(field<float>("sac.alpha_lr", "temperature learning rate", [](C& c) -> float& { return c.sac.alpha_lr; }));
-  t.push_back(field<float>("sac.tau", "Polyak factor of the target critics", [](C& c) -> float& { return c.sac.tau; }));
+  const auto rate = [](const std::string& key, const std::string& paper) {
+    return within(key, 0.f, 1.f, "a learning rate (the paper's Table 5: " + paper + ")", true);
+  };
+  t.push_back(field<float>("sac.actor_lr", "policy learning rate", [](C& c) -> float& { return c.sac.actor_lr; }, rate("sac.actor_lr", "3e-4")));
+  t.push_back(field<float>("sac.critic_lr", "Q learning rate", [](C& c) -> float& { return c.sac.critic_lr; }, rate("sac.critic_lr", "3e-4")));
+  t.push_back(field<float>("sac.alpha_lr", "temperature learning rate", [](C& c) -> float& { return c.sac.alpha_lr; }, rate("sac.alpha_lr", "5e-3")));
+  t.push_back(field<float>("sac.tau", "Polyak factor of the target critics", [](C& c) -> float& { return c.sac.tau; },
+                           within("sac.tau", 0.f, 1.f, "the share of the critics moved into their targets per update (SAC: 0.005)", true)));
   t.push_back(field<int>("sac.batch_size", "transitions per gradient update", [](C& c) -> int& { return c.sac.batch_size; },
                          atLeast(1, "sac.batch_size must be >= 1")));
-  t.push_back(field<float>("sac.init_alpha", "initial temperature", [](C& c) -> float& { return c.sac.init_alpha; }));
-  t.push_back(field<float>("sac.log_std_min", "lower bound of the policy's log standard deviation", [](C& c) -> float& { return c.sac.log_std_min; }));
-  t.push_back(field<float>("sac.log_std_max", "upper bound of the policy's log standard deviation", [](C& c) -> float& { return c.sac.log_std_max; }));
+  t.push_back(field<float>("sac.init_alpha", "initial temperature", [](C& c) -> float& { return c.sac.init_alpha; },
+                           within("sac.init_alpha", 0.f, 1e6f, "the initial temperature, a positive number (SAC: 1)", true)));
+  t.push_back(field<float>("sac.log_std_min", "lower bound of the policy's log standard deviation", [](C& c) -> float& { return c.sac.log_std_min; },
+                           within("sac.log_std_min", -50.f, 10.f, "the lower bound of the policy's log standard deviation (default -5)")));
+  t.push_back(field<float>("sac.log_std_max", "upper bound of the policy's log standard deviation", [](C& c) -> float& { return c.sac.log_std_max; },
+                           within("sac.log_std_max", -50.f, 10.f, "the upper bound of the policy's log standard deviation (default 2)")));
   t.push_back(field<bool>("sac.auto_alpha", "learn the temperature towards the target entropy", [](C& c) -> bool& { return c.sac.auto_alpha; }));
   t.push_back(field<float>("sac.target_entropy_per_dim", "target entropy per action dimension (-1: SAC's -dim(A))",
-                           [](C& c) -> float& { return c.sac.target_entropy_per_dim; }));
+                           [](C& c) -> float& { return c.sac.target_entropy_per_dim; },
+                           within("sac.target_entropy_per_dim", -100.f, 100.f, "the target entropy per action dimension (SAC: -1)")));
   return t;
 }
 }  // namespace

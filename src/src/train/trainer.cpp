@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "gcp_core/env/registry.h"
+#include "gcp_core/train/run_folder.h"
 
 namespace gcp::core {
 namespace fs = std::filesystem;
@@ -118,7 +119,7 @@ void Trainer::prepareFolder(const std::string& out, bool overwrite) const {
     throw UsageError(out + " already holds a run (" + f + "): resume it (gcp_train --resume " + out +
                      ", agent_node _resume:=true) or replace it (gcp_train --force, agent_node _force:=true)");
   }
-  fs::create_directories(dir);
+  makeFolder(out, "run folder");
   for (const std::string f : {"resume.bin", "checkpoint.bin", "best.bin", "transitions.csv"}) {
     fs::remove(dir / f);
     fs::remove(dir / (f + ".prev"));

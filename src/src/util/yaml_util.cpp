@@ -1,11 +1,14 @@
 #include "gcp_core/util/yaml_util.h"
 
 #include <cmath>
+#include <filesystem>
 #include <sstream>
 
 namespace gcp::core {
 
 YAML::Node loadYamlFile(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw UsageError(path + " is a folder; expected a YAML file");
   try {
     return YAML::LoadFile(path);
   } catch (const YAML::BadFile&) {
@@ -25,8 +28,26 @@ Vector asVector(const YAML::Node& node, const std::string& what, int size) {
   if (size >= 0 && static_cast<int>(node.size()) != size)
     throw UsageError(what + " has " + std::to_string(node.size()) + " values, expected " + std::to_string(size));
   Vector v(node.size());
-  for (std::size_t i = 0; i < node.size(); ++i) v[static_cast<Eigen::Index>(i)] = as<float>(node[i], what);
+  for (std::size_t i = 0; i < node.size(); ++i) {
+    v[static_cast<Eigen::Index>(i)] = as<float>(node[i], what);
+    if (!std::isfinite(v[static_cast<Eigen::Index>(i)]))
+      throw UsageError(what + " value " + std::to_string(i + 1) + " is '" + node[i].Scalar() + "': every value must be a finite number");
+  }
   return v;
+}
+
+double numberIn(const YAML::Node& node, const std::string& what, double lo, double hi, bool open_lo) {
+  const double v = as<double>(node, what);
+  if ((open_lo ? v > lo : v >= lo) && v <= hi) return v;  // false for NaN
+  std::ostringstream s;
+  s << what << " must be a number in " << (open_lo ? "(" : "[") << lo << ", " << hi << "], got " << node.Scalar();
+  throw UsageError(s.str());
+}
+
+long integerIn(const YAML::Node& node, const std::string& what, long lo, long hi) {
+  const long v = as<long>(node, what);
+  if (v >= lo && v <= hi) return v;
+  throw UsageError(what + " must be an integer from " + std::to_string(lo) + " to " + std::to_string(hi) + ", got " + node.Scalar());
 }
 
 Vector parseVector(const std::string& text, const std::string& what) {

@@ -43,7 +43,10 @@ class Env {
 
   /// Training episode: start and goal drawn from the environment's training distribution.
   virtual void reset(Rng& rng) = 0;
-  /// Episode from a given start and goal; throws UsageError when either is invalid.
+  /// Throws UsageError saying what is wrong when start or goal cannot begin an episode (sizes, NaN or infinite
+  /// values, a wall); changes nothing, so case files and service requests are checked before anything runs.
+  virtual void checkCase(const Vector& start, const Vector& goal) const = 0;
+  /// Episode from a given start and goal; throws UsageError (checkCase's) when either is invalid.
   virtual void resetTo(const Vector& start, const Vector& goal) = 0;
   virtual StepResult step(const Vector& action) = 0;
 

@@ -26,6 +26,7 @@ class GcCartpole : public Env {
   std::string startConvention() const override { return "x xdot theta thetadot"; }
 
   void reset(Rng& rng) override;
+  void checkCase(const Vector& start, const Vector& goal) const override;
   void resetTo(const Vector& start, const Vector& goal) override;
   StepResult step(const Vector& action) override;
 

@@ -30,6 +30,7 @@ class GcHumanoid : public Env {
   std::string startConvention() const override { return "x y"; }
 
   void reset(Rng& rng) override;
+  void checkCase(const Vector& start, const Vector& goal) const override;
   void resetTo(const Vector& start, const Vector& goal) override;
   StepResult step(const Vector& action) override;
 

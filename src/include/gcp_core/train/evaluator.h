@@ -1,4 +1,5 @@
 #pragma once
+#include <istream>
 #include <string>
 #include <vector>
 
@@ -46,5 +47,7 @@ void writeResults(const std::string& path, const std::vector<EvalCase>& cases, i
 /// Cases from a CSV with columns start and goal (values separated by spaces), checked against the environment's
 /// start and goal sizes; throws UsageError naming the file and line of a bad row.
 std::vector<EvalCase> readCases(const std::string& path, const Env& env);
+/// The same from a stream; `origin` names it in messages (the file's path).
+std::vector<EvalCase> readCases(std::istream& in, const std::string& origin, const Env& env);
 
 }  // namespace gcp::core

@@ -11,6 +11,10 @@
 
 namespace gcp::core {
 
+/// Create a folder (and its parents) to write into; throws UsageError naming it and why it cannot be made (a file
+/// in the way, no permission, a read-only file system).
+void makeFolder(const std::string& dir, const std::string& what);
+
 /// An exclusive lock on a run folder (flock on DIR/.lock) for as long as it lives, so that two processes never
 /// train into one folder; the kernel drops it when the process dies, however it dies.
 class RunFolderLock {

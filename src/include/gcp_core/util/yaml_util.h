@@ -33,7 +33,12 @@ T as(const YAML::Node& node, const std::string& what) {
     throw UsageError(what + " has the wrong type: expected " + expected<T>() + got);
   }
 }
-/// Sequence of numbers as a vector, with an optional required size (-1: any).
+/// A finite number from lo to hi (lo excluded when open_lo); NaN, infinities and values out of range are refused
+/// with the key, the range and the value given.
+double numberIn(const YAML::Node& node, const std::string& what, double lo, double hi, bool open_lo = false);
+/// An integer from lo to hi, refused like numberIn.
+long integerIn(const YAML::Node& node, const std::string& what, long lo, long hi);
+/// Sequence of finite numbers as a vector, with an optional required size (-1: any).
 Vector asVector(const YAML::Node& node, const std::string& what, int size = -1);
 /// Parse a space-separated vector such as "1.5 3.5 0"; throws UsageError naming what.
 Vector parseVector(const std::string& text, const std::string& what);

@@ -1,0 +1,196 @@
+# Bad inputs to the command-line tools (issue 12, item 4), one per entry, grouped by the interface they reach.
+# test_bad_inputs.cpp runs each and requires: exit code 2 (no signal, no hang), a one-line "error:" message that
+# contains `expect` (what is wrong, so a user can act on it), and the shared run folder {run} unchanged.
+# Placeholders: {train} {eval} {probe} the tools; {run} a small finished Dubins run (GCP-2, hidden [16]);
+# {tmp} a fresh folder for this case; files: NAME -> text written into {tmp} first ("@binary": 4096 random bytes,
+# "@empty": no bytes); damage: a copy of {run} at {tmp}/run with one file damaged (truncate | flip | empty | zeros
+# | garbage_header | flip_payload | remove | swap `from` another run: gcp_final or maze). `exit: 0` marks the
+# damage a tool survives by design (a damaged resume.bin: the previous one is used): it must then warn with
+# `expect` and finish.
+cases:
+  # ---------- gcp_train: flags ----------
+  - {interface: gcp_train flags, args: "{train} --bogus 1 --out {tmp}/o", expect: "unknown flag --bogus"}
+  - {interface: gcp_train flags, args: "{train} --agent gcp2", expect: "--out DIR is required"}
+  - {interface: gcp_train flags, args: "{train} --out", expect: "--out"}
+  - {interface: gcp_train flags, args: "{train} --env nope --out {tmp}/o", expect: "unknown environment 'nope'"}
+  - {interface: gcp_train flags, args: "{train} --env '' --out {tmp}/o", expect: "unknown environment"}
+  - {interface: gcp_train flags, args: "{train} --agent dqn --out {tmp}/o", expect: "unknown agent 'dqn'"}
+  - {interface: gcp_train flags, args: "{train} --agent gcp0 --out {tmp}/o", expect: "gcp0"}
+  - {interface: gcp_train flags, args: "{train} --agent gcp99999999999 --out {tmp}/o", expect: "gcp99999999999"}
+  - {interface: gcp_train flags, args: "{train} --planner nope --out {tmp}/o", expect: "unknown planner 'nope'"}
+  - {interface: gcp_train flags, args: "{train} --env gc_cartpole --planner graph --out {tmp}/o", expect: "needs a 2-D map"}
+  - {interface: gcp_train flags, args: "{train} --steps abc --out {tmp}/o", expect: "expected an integer, got 'abc'"}
+  - {interface: gcp_train flags, args: "{train} --steps 0 --out {tmp}/o", expect: "steps must be >= 1"}
+  - {interface: gcp_train flags, args: "{train} --steps -5 --out {tmp}/o", expect: "steps must be >= 1"}
+  - {interface: gcp_train flags, args: "{train} --steps 1e99 --out {tmp}/o", expect: "expected an integer"}
+  - {interface: gcp_train flags, args: "{train} --steps 99999999999999999999999 --out {tmp}/o", expect: "expected an integer"}
+  - {interface: gcp_train flags, args: "{train} --seed -3 --out {tmp}/o", expect: "expected an integer >= 0, got '-3'"}
+  - {interface: gcp_train flags, args: "{train} --seed 1.5 --out {tmp}/o", expect: "expected an integer >= 0"}
+  - {interface: gcp_train flags, args: "{train} --threads 0 --out {tmp}/o", expect: "threads must be in [1, 256]"}
+  - {interface: gcp_train flags, args: "{train} --threads 100000 --out {tmp}/o", expect: "threads must be in [1, 256]"}
+  - {interface: gcp_train flags, args: "{train} --random-steps -1 --out {tmp}/o", expect: "random_steps must be >= 0"}
+  - {interface: gcp_train flags, args: "{train} --eval-every 0 --out {tmp}/o", expect: "eval_every must be >= 1"}
+  - {interface: gcp_train flags, args: "{train} --eval-episodes 0 --out {tmp}/o", expect: "eval_episodes must be >= 1"}
+  - {interface: gcp_train flags, args: "{train} --buffer-capacity 0 --out {tmp}/o", expect: "buffer_capacity must be >= 1"}
+  - {interface: gcp_train flags, args: "{train} --updates-per-step -1 --out {tmp}/o", expect: "updates_per_step must be in [0, 1000]"}
+  - {interface: gcp_train flags, args: "{train} --progress-seconds .nan --out {tmp}/o", expect: "progress_seconds must be in (0, 86400]"}
+  - {interface: gcp_train flags, args: "{train} --progress-seconds -1 --out {tmp}/o", expect: "progress_seconds must be in (0, 86400]"}
+  - {interface: gcp_train flags, args: "{train} --sac-gamma 1.5 --out {tmp}/o", expect: "sac.gamma must be in (0, 1)"}
+  - {interface: gcp_train flags, args: "{train} --sac-gamma .nan --out {tmp}/o", expect: "sac.gamma must be in (0, 1)"}
+  - {interface: gcp_train flags, args: "{train} --sac-gamma 1 --out {tmp}/o", expect: "sac.gamma must be in (0, 1)"}
+  - {interface: gcp_train flags, args: "{train} --sac-init-alpha -1 --out {tmp}/o", expect: "sac.init_alpha must be in (0, 1e+06], got -1"}
+  - {interface: gcp_train flags, args: "{train} --sac-init-alpha 0 --out {tmp}/o", expect: "sac.init_alpha must be in"}
+  - {interface: gcp_train flags, args: "{train} --sac-init-alpha .inf --out {tmp}/o", expect: "sac.init_alpha must be in"}
+  - {interface: gcp_train flags, args: "{train} --sac-tau 5 --out {tmp}/o", expect: "sac.tau must be in (0, 1], got 5"}
+  - {interface: gcp_train flags, args: "{train} --sac-tau 0 --out {tmp}/o", expect: "sac.tau must be in (0, 1]"}
+  - {interface: gcp_train flags, args: "{train} --sac-tau .nan --out {tmp}/o", expect: "sac.tau must be in (0, 1]"}
+  - {interface: gcp_train flags, args: "{train} --sac-actor-lr -3e-4 --out {tmp}/o", expect: "sac.actor_lr must be in (0, 1]"}
+  - {interface: gcp_train flags, args: "{train} --sac-actor-lr .nan --out {tmp}/o", expect: "sac.actor_lr must be in (0, 1]"}
+  - {interface: gcp_train flags, args: "{train} --sac-critic-lr -1 --out {tmp}/o", expect: "sac.critic_lr must be in (0, 1]"}
+  - {interface: gcp_train flags, args: "{train} --sac-critic-lr 1e9 --out {tmp}/o", expect: "sac.critic_lr must be in (0, 1]"}
+  - {interface: gcp_train flags, args: "{train} --sac-alpha-lr .inf --out {tmp}/o", expect: "sac.alpha_lr must be in (0, 1]"}
+  - {interface: gcp_train flags, args: "{train} --sac-batch-size 0 --out {tmp}/o", expect: "sac.batch_size must be >= 1"}
+  - {interface: gcp_train flags, args: "{train} --sac-hidden [] --out {tmp}/o", expect: "sac.hidden must list 1 to 16 layer sizes"}
+  - {interface: gcp_train flags, args: "{train} --sac-hidden [100000000] --out {tmp}/o", expect: "sac.hidden sizes must be from 1 to 16384"}
+  - {interface: gcp_train flags, args: "{train} --sac-hidden [0,4] --out {tmp}/o", expect: "sac.hidden sizes must be from 1 to 16384"}
+  - {interface: gcp_train flags, args: "{train} --sac-hidden abc --out {tmp}/o", expect: "sac.hidden has the wrong type"}
+  - {interface: gcp_train flags, args: "{train} --sac-log-std-min 5 --out {tmp}/o", expect: "sac.log_std_min (5) must be below sac.log_std_max (2)"}
+  - {interface: gcp_train flags, args: "{train} --sac-log-std-max .nan --out {tmp}/o", expect: "sac.log_std_max must be in"}
+  - {interface: gcp_train flags, args: "{train} --sac-target-entropy-per-dim .inf --out {tmp}/o", expect: "sac.target_entropy_per_dim must be in [-100, 100]"}
+  - {interface: gcp_train flags, args: "{train} --sac-auto-alpha maybe --out {tmp}/o", expect: "expected true or false"}
+  - {interface: gcp_train flags, args: "{train} --her-mode sideways --out {tmp}/o", expect: "sideways"}
+  - {interface: gcp_train flags, args: "{train} --her-relabel-prob 2 --out {tmp}/o", expect: "her.relabel_prob must be in [0, 1]"}
+  - {interface: gcp_train flags, args: "{train} --her-relabel-prob .nan --out {tmp}/o", expect: "her.relabel_prob must be in [0, 1]"}
+  - {interface: gcp_train flags, args: "{train} --her-sampling random --out {tmp}/o", expect: "her.sampling must be 'transitions'"}
+  - {interface: gcp_train flags, args: "{train} --n-step 0 --out {tmp}/o", expect: "n_step must be from 1"}
+  - {interface: gcp_train flags, args: "{train} --n-step 100000 --out {tmp}/o", expect: "n_step must be from 1"}
+  - {interface: gcp_train flags, args: "{train} --goal-deltas 2 --out {tmp}/o", expect: "expected true or false"}
+  - {interface: gcp_train flags, args: "{train} --transitions yes --out {tmp}/o", expect: "--transitions"}
+  - {interface: gcp_train flags, args: "{train} --out {run}", expect: "already holds a run"}
+  - {interface: gcp_train flags, args: "{train} --out /proc/gcp_cannot_write_here", expect: "/proc/gcp_cannot_write_here"}
+  - {interface: gcp_train flags, args: "{train} --out {tmp}/file", files: {file: "a file, not a folder"}, expect: "{tmp}/file"}
+  - {interface: gcp_train flags, args: "{train} --resume {tmp}/missing", expect: "{tmp}/missing"}
+  - {interface: gcp_train flags, args: "{train} --resume {tmp}", expect: "has no config.yaml"}
+  - {interface: gcp_train flags, args: "{train} --resume {run} --steps 5", expect: "--resume"}
+  - {interface: gcp_train flags, args: "{train} --config {tmp}/missing.yaml --out {tmp}/o", expect: "cannot read YAML file {tmp}/missing.yaml"}
+  - {interface: gcp_train flags, args: "{train} --config {tmp} --out {tmp}/o", expect: "{tmp}"}
+  # ---------- gcp_train --config: the training configuration file ----------
+  - {interface: config YAML, args: "{train} --config {tmp}/c.yaml --out {tmp}/o", files: {c.yaml: "@binary"}, expect: "{tmp}/c.yaml"}
+  - {interface: config YAML, args: "{train} --config {tmp}/c.yaml --out {tmp}/o", files: {c.yaml: "@empty"}, expect: "{tmp}/c.yaml"}
+  - {interface: config YAML, args: "{train} --config {tmp}/c.yaml --out {tmp}/o", files: {c.yaml: "sac: [1, 2"}, expect: "malformed YAML in {tmp}/c.yaml"}
+  - {interface: config YAML, args: "{train} --config {tmp}/c.yaml --out {tmp}/o", files: {c.yaml: "- 1\n- 2\n"}, expect: "must hold a YAML map"}
+  - {interface: config YAML, args: "{train} --config {tmp}/c.yaml --out {tmp}/o", files: {c.yaml: "just a string"}, expect: "must hold a YAML map"}
+  - {interface: config YAML, args: "{train} --config {tmp}/c.yaml --out {tmp}/o", files: {c.yaml: "stpes: 100\n"}, expect: "unknown key config.stpes"}
+  - {interface: config YAML, args: "{train} --config {tmp}/c.yaml --out {tmp}/o", files: {c.yaml: "sac:\n  gama: 0.9\n"}, expect: "unknown key config.sac.gama"}
+  - {interface: config YAML, args: "{train} --config {tmp}/c.yaml --out {tmp}/o", files: {c.yaml: "sac: 3\n"}, expect: "sac must be a map"}
+  - {interface: config YAML, args: "{train} --config {tmp}/c.yaml --out {tmp}/o", files: {c.yaml: "steps: [1, 2]\n"}, expect: "config.steps has the wrong type"}
+  - {interface: config YAML, args: "{train} --config {tmp}/c.yaml --out {tmp}/o", files: {c.yaml: "steps: .inf\n"}, expect: "config.steps has the wrong type"}
+  - {interface: config YAML, args: "{train} --config {tmp}/c.yaml --out {tmp}/o", files: {c.yaml: "sac:\n  tau: 5\n"}, expect: "sac.tau must be in (0, 1]"}
+  - {interface: config YAML, args: "{train} --config {tmp}/c.yaml --out {tmp}/o", files: {c.yaml: "sac:\n  init_alpha: -1\n"}, expect: "sac.init_alpha must be in"}
+  - {interface: config YAML, args: "{train} --config {tmp}/c.yaml --out {tmp}/o", files: {c.yaml: "sac:\n  actor_lr: .nan\n"}, expect: "sac.actor_lr must be in"}
+  - {interface: config YAML, args: "{train} --config {tmp}/c.yaml --out {tmp}/o", files: {c.yaml: "sac:\n  critic_lr: -0.1\n"}, expect: "sac.critic_lr must be in"}
+  - {interface: config YAML, args: "{train} --config {tmp}/c.yaml --out {tmp}/o", files: {c.yaml: "sac:\n  hidden: [-1]\n"}, expect: "sac.hidden sizes"}
+  - {interface: config YAML, args: "{train} --config {tmp}/c.yaml --out {tmp}/o", files: {c.yaml: "sac:\n  hidden: {a: 1}\n"}, expect: "sac.hidden has the wrong type"}
+  - {interface: config YAML, args: "{train} --config {tmp}/c.yaml --out {tmp}/o", files: {c.yaml: "her:\n  mode: everything\n"}, expect: "everything"}
+  - {interface: config YAML, args: "{train} --config {tmp}/c.yaml --out {tmp}/o", files: {c.yaml: "n_step: -2\n"}, expect: "n_step must be from 1"}
+  - {interface: config YAML, args: "{train} --config {tmp}/c.yaml --out {tmp}/o", files: {c.yaml: "env: gc_cartpole\n"}, expect: "env and agent are given by name"}
+  - {interface: config YAML, args: "{train} --config {tmp}/c.yaml --out {tmp}/o", files: {c.yaml: "env_config:\n  nosuchkey: 1\n"}, expect: "unknown key env_config.nosuchkey"}
+  - {interface: config YAML, args: "{train} --config {tmp}/c.yaml --out {tmp}/o", files: {c.yaml: "env_config: 5\n"}, expect: "env_config must be a map"}
+  # ---------- environment YAML (its settings, given as env_config overrides) ----------
+  - {interface: environment YAML, args: "{train} --config {tmp}/c.yaml --out {tmp}/o", files: {c.yaml: "env_config:\n  goal_radius: -1\n"}, expect: "env.goal_radius must be a number in (0"}
+  - {interface: environment YAML, args: "{train} --config {tmp}/c.yaml --out {tmp}/o", files: {c.yaml: "env_config:\n  goal_radius: .nan\n"}, expect: "env.goal_radius must be a number in (0"}
+  - {interface: environment YAML, args: "{train} --config {tmp}/c.yaml --out {tmp}/o", files: {c.yaml: "env_config:\n  goal_radius: abc\n"}, expect: "env.goal_radius has the wrong type"}
+  - {interface: environment YAML, args: "{train} --config {tmp}/c.yaml --out {tmp}/o", files: {c.yaml: "env_config:\n  max_episode_steps: 0\n"}, expect: "env.max_episode_steps must be an integer from 1"}
+  - {interface: environment YAML, args: "{train} --config {tmp}/c.yaml --out {tmp}/o", files: {c.yaml: "env_config:\n  max_episode_steps: -5\n"}, expect: "env.max_episode_steps must be an integer from 1"}
+  - {interface: environment YAML, args: "{train} --config {tmp}/c.yaml --out {tmp}/o", files: {c.yaml: "env_config:\n  dynamics:\n    speed: .nan\n"}, expect: "env.dynamics.speed must be a number in (0"}
+  - {interface: environment YAML, args: "{train} --config {tmp}/c.yaml --out {tmp}/o", files: {c.yaml: "env_config:\n  dynamics:\n    speed: 0\n"}, expect: "env.dynamics.speed must be a number in (0"}
+  - {interface: environment YAML, args: "{train} --config {tmp}/c.yaml --out {tmp}/o", files: {c.yaml: "env_config:\n  dynamics:\n    speed: 7\n"}, expect: "env.dynamics.speed must be a number in (0, 0.5]"}
+  - {interface: environment YAML, args: "{train} --config {tmp}/c.yaml --out {tmp}/o", files: {c.yaml: "env_config:\n  dynamics:\n    max_turn_rate: .inf\n"}, expect: "env.dynamics.max_turn_rate must be a number in (0"}
+  - {interface: environment YAML, args: "{train} --config {tmp}/c.yaml --out {tmp}/o", files: {c.yaml: "env_config:\n  dynamics:\n    substeps: 0\n"}, expect: "env.dynamics.substeps must be an integer from 1"}
+  - {interface: environment YAML, args: "{train} --config {tmp}/c.yaml --out {tmp}/o", files: {c.yaml: "env_config:\n  dynamics:\n    substeps: 2.5\n"}, expect: "env.dynamics.substeps has the wrong type"}
+  - {interface: environment YAML, args: "{train} --config {tmp}/c.yaml --out {tmp}/o", files: {c.yaml: "env_config:\n  start_margin: -1\n"}, expect: "env.start_margin must be a number in [0"}
+  - {interface: environment YAML, args: "{train} --config {tmp}/c.yaml --out {tmp}/o", files: {c.yaml: "env_config:\n  start_margin: 10\n"}, expect: "env.start_margin must be a number in [0"}
+  - {interface: environment YAML, args: "{train} --config {tmp}/c.yaml --out {tmp}/o", files: {c.yaml: "env_config:\n  start_heading: nope\n"}, expect: "env.start_heading must be uniform or corridor"}
+  - {interface: environment YAML, args: "{train} --config {tmp}/c.yaml --out {tmp}/o", files: {c.yaml: "env_config:\n  start_heading_jitter: .nan\n"}, expect: "env.start_heading_jitter must be a number in [0"}
+  - {interface: environment YAML, args: "{train} --config {tmp}/c.yaml --out {tmp}/o", files: {c.yaml: "env_config:\n  eval:\n    start: [0.1, 0.1, 0]\n"}, expect: "env.eval.start (0.100000, 0.100000) is in a wall"}
+  - {interface: environment YAML, args: "{train} --config {tmp}/c.yaml --out {tmp}/o", files: {c.yaml: "env_config:\n  eval:\n    start: [.nan, 1.75, 0]\n"}, expect: "env.eval.start value 1 is '.nan'"}
+  - {interface: environment YAML, args: "{train} --config {tmp}/c.yaml --out {tmp}/o", files: {c.yaml: "env_config:\n  eval:\n    start: [0.25, 1.75, .inf]\n"}, expect: "env.eval.start value 3 is '.inf'"}
+  - {interface: environment YAML, args: "{train} --config {tmp}/c.yaml --out {tmp}/o", files: {c.yaml: "env_config:\n  eval:\n    start: [1, 2]\n"}, expect: "env.eval.start has 2 values, expected 3"}
+  - {interface: environment YAML, args: "{train} --config {tmp}/c.yaml --out {tmp}/o", files: {c.yaml: "env_config:\n  eval:\n    start: 7\n"}, expect: "env.eval.start must be a list of numbers"}
+  - {interface: environment YAML, args: "{train} --config {tmp}/c.yaml --out {tmp}/o", files: {c.yaml: "env_config:\n  eval:\n    goals: []\n"}, expect: "env.eval.goals is empty"}
+  - {interface: environment YAML, args: "{train} --config {tmp}/c.yaml --out {tmp}/o", files: {c.yaml: "env_config:\n  eval:\n    goals: [[0.1, 0.1]]\n"}, expect: "env.eval goal (0.100000, 0.100000) is in a wall"}
+  - {interface: environment YAML, args: "{train} --config {tmp}/c.yaml --out {tmp}/o", files: {c.yaml: "env_config:\n  eval:\n    goals: [[1.75]]\n"}, expect: "env.eval.goals[i] has 1 values, expected 2"}
+  - {interface: environment YAML, args: "{train} --config {tmp}/c.yaml --out {tmp}/o", files: {c.yaml: "env_config:\n  eval:\n    goals: [[1.75, abc]]\n"}, expect: "env.eval.goals[i] has the wrong type"}
+  - {interface: environment YAML, args: "{train} --env snake_maze5 --config {tmp}/c.yaml --out {tmp}/o", files: {c.yaml: "env_config:\n  ball:\n    radius: 0.6\n"}, expect: "env.ball.radius must be in (0, cell_size / 2)"}
+  - {interface: environment YAML, args: "{train} --env snake_maze5 --config {tmp}/c.yaml --out {tmp}/o", files: {c.yaml: "env_config:\n  ball:\n    mass: -4\n"}, expect: "env.ball.mass must be positive"}
+  - {interface: environment YAML, args: "{train} --env snake_maze5 --config {tmp}/c.yaml --out {tmp}/o", files: {c.yaml: "env_config:\n  dynamics:\n    timestep: 0\n"}, expect: "env.dynamics.timestep must be positive"}
+  - {interface: environment YAML, args: "{train} --env snake_maze5 --config {tmp}/c.yaml --out {tmp}/o", files: {c.yaml: "env_config:\n  dynamics:\n    gear: .nan\n"}, expect: "env.dynamics.gear must be a number in (0"}
+  - {interface: environment YAML, args: "{train} --env snake_maze5 --config {tmp}/c.yaml --out {tmp}/o", files: {c.yaml: "env_config:\n  dynamics:\n    max_speed: -1\n"}, expect: "env.dynamics.max_speed must be positive"}
+  - {interface: environment YAML, args: "{train} --env snake_maze5 --config {tmp}/c.yaml --out {tmp}/o", files: {c.yaml: "env_config:\n  goal_radius: 0\n"}, expect: "env.goal_radius must be a number in (0"}
+  - {interface: environment YAML, args: "{train} --env snake_maze5 --config {tmp}/c.yaml --out {tmp}/o", files: {c.yaml: "env_config:\n  train_episode_steps: 0\n"}, expect: "env.train_episode_steps must be an integer from 1"}
+  - {interface: environment YAML, args: "{train} --env snake_maze5 --config {tmp}/c.yaml --out {tmp}/o", files: {c.yaml: "env_config:\n  eval:\n    start_noise: -1\n"}, expect: "env.eval.start_noise must be >= 0"}
+  - {interface: environment YAML, args: "{train} --env gc_cartpole --config {tmp}/c.yaml --out {tmp}/o", files: {c.yaml: "env_config:\n  physics:\n    mass_pole: 0\n"}, expect: "masses, half_length and tau must be positive"}
+  - {interface: environment YAML, args: "{train} --env gc_cartpole --config {tmp}/c.yaml --out {tmp}/o", files: {c.yaml: "env_config:\n  physics:\n    gravity: .nan\n"}, expect: "env.physics.gravity must be a number in"}
+  - {interface: environment YAML, args: "{train} --env gc_cartpole --config {tmp}/c.yaml --out {tmp}/o", files: {c.yaml: "env_config:\n  theta_threshold_deg: 0\n"}, expect: "env.theta_threshold_deg must be a number in (0, 90]"}
+  - {interface: environment YAML, args: "{train} --env gc_cartpole --config {tmp}/c.yaml --out {tmp}/o", files: {c.yaml: "env_config:\n  target_range: -5\n"}, expect: "env.target_range must be a number in (0"}
+  - {interface: environment YAML, args: "{train} --env gc_cartpole --config {tmp}/c.yaml --out {tmp}/o", files: {c.yaml: "env_config:\n  eval:\n    goals: [[.nan]]\n"}, expect: "env.eval.goals[i] value 1 is '.nan'"}
+  # ---------- map and expert graph (the environment YAML's map and planner sections) ----------
+  - {interface: map and graph, args: "{train} --config {tmp}/c.yaml --out {tmp}/o", files: {c.yaml: "env_config:\n  map:\n    cell_size: 0\n"}, expect: "map cell_size must be positive"}
+  - {interface: map and graph, args: "{train} --config {tmp}/c.yaml --out {tmp}/o", files: {c.yaml: "env_config:\n  map:\n    cell_size: .nan\n"}, expect: "map cell_size must be positive"}
+  - {interface: map and graph, args: "{train} --config {tmp}/c.yaml --out {tmp}/o", files: {c.yaml: "env_config:\n  map:\n    grid: \"\"\n"}, expect: "map grid is empty"}
+  - {interface: map and graph, args: "{train} --config {tmp}/c.yaml --out {tmp}/o", files: {c.yaml: "env_config:\n  map:\n    grid: \"###\\n#.\\n###\"\n"}, expect: "map grid row 2 has 2 cells, the first row has 3"}
+  - {interface: map and graph, args: "{train} --config {tmp}/c.yaml --out {tmp}/o", files: {c.yaml: "env_config:\n  map:\n    grid: \"###\\n###\\n###\"\n"}, expect: "is in a wall"}
+  - {interface: map and graph, args: "{train} --config {tmp}/c.yaml --out {tmp}/o", files: {c.yaml: "env_config:\n  map:\n    grid: \"#x#\\n#.#\\n###\"\n"}, expect: "'x'"}
+  - {interface: map and graph, args: "{train} --config {tmp}/c.yaml --out {tmp}/o", files: {c.yaml: "env_config:\n  map:\n    grid: [1, 2]\n"}, expect: "env.map.grid has the wrong type"}
+  - {interface: map and graph, args: "{train} --config {tmp}/c.yaml --out {tmp}/o", files: {c.yaml: "env_config:\n  planner:\n    goal_spacing: 0\n"}, expect: "planner goal_spacing must be a positive finite number"}
+  - {interface: map and graph, args: "{train} --config {tmp}/c.yaml --out {tmp}/o", files: {c.yaml: "env_config:\n  planner:\n    goal_spacing: .inf\n"}, expect: "planner goal_spacing must be a positive finite number"}
+  - {interface: map and graph, args: "{train} --config {tmp}/c.yaml --out {tmp}/o", files: {c.yaml: "env_config:\n  planner:\n    type: nope\n"}, expect: "unknown planner type 'nope'"}
+  - {interface: map and graph, args: "{train} --config {tmp}/c.yaml --out {tmp}/o", files: {c.yaml: "env_config:\n  planner:\n    join: nope\n"}, expect: "planner.join must be 'edges'"}
+  - {interface: map and graph, args: "{train} --config {tmp}/c.yaml --out {tmp}/o", files: {c.yaml: "env_config:\n  planner:\n    nodes: [[0.1, 0.1], [1.75, 1.75]]\n    edges: [[0, 1]]\n"}, expect: "planner node 0 (0.1, 0.1) is in a wall"}
+  - {interface: map and graph, args: "{train} --config {tmp}/c.yaml --out {tmp}/o", files: {c.yaml: "env_config:\n  planner:\n    nodes: [[.nan, 1.75], [1.75, 1.75]]\n    edges: [[0, 1]]\n"}, expect: "planner.nodes[i] value 1 is '.nan'"}
+  - {interface: map and graph, args: "{train} --config {tmp}/c.yaml --out {tmp}/o", files: {c.yaml: "env_config:\n  planner:\n    nodes: [[0.25]]\n    edges: []\n"}, expect: "planner.nodes[i] has 1 values, expected 2"}
+  - {interface: map and graph, args: "{train} --config {tmp}/c.yaml --out {tmp}/o", files: {c.yaml: "env_config:\n  planner:\n    edges: [[0, 99]]\n"}, expect: "planner edge (0, 99) names a missing node"}
+  - {interface: map and graph, args: "{train} --config {tmp}/c.yaml --out {tmp}/o", files: {c.yaml: "env_config:\n  planner:\n    edges: [[0, -1]]\n"}, expect: "planner edge (0, -1) names a missing node"}
+  - {interface: map and graph, args: "{train} --config {tmp}/c.yaml --out {tmp}/o", files: {c.yaml: "env_config:\n  planner:\n    edges: [[0, 0]]\n"}, expect: "joins node 0 to itself"}
+  - {interface: map and graph, args: "{train} --config {tmp}/c.yaml --out {tmp}/o", files: {c.yaml: "env_config:\n  planner:\n    edges: [[0, 6]]\n"}, expect: "planner edge (0, 6) crosses a wall"}
+  - {interface: map and graph, args: "{train} --config {tmp}/c.yaml --out {tmp}/o", files: {c.yaml: "env_config:\n  planner:\n    edges: [[0]]\n"}, expect: "planner.edges entries must be [i, j] pairs"}
+  - {interface: map and graph, args: "{train} --config {tmp}/c.yaml --out {tmp}/o", files: {c.yaml: "env_config:\n  planner:\n    edges: [[a, b]]\n"}, expect: "planner.edges[i] has the wrong type"}
+  - {interface: map and graph, args: "{train} --config {tmp}/c.yaml --out {tmp}/o", files: {c.yaml: "env_config:\n  planner:\n    nodes: []\n    edges: []\n"}, expect: "planner graph has no nodes"}
+  - {interface: map and graph, args: "{train} --planner ompl --config {tmp}/c.yaml --out {tmp}/o", files: {c.yaml: "env_config:\n  ompl:\n    time_limit: -1\n"}, expect: "ompl.time_limit must be positive"}
+  - {interface: map and graph, args: "{train} --planner ompl --config {tmp}/c.yaml --out {tmp}/o", files: {c.yaml: "env_config:\n  ompl:\n    algorithm: nope\n"}, expect: "nope"}
+  - {interface: map and graph, args: "{train} --planner ompl --config {tmp}/c.yaml --out {tmp}/o", files: {c.yaml: "env_config:\n  ompl:\n    clearance: .nan\n"}, expect: "ompl.clearance must be >= 0"}
+  # ---------- case files (gcp_eval --cases) ----------
+  - {interface: case file, args: "{eval} --run {run} --cases {tmp}/missing.csv", expect: "cannot read case file {tmp}/missing.csv"}
+  - {interface: case file, args: "{eval} --run {run} --cases {tmp}/c.csv", files: {c.csv: "@empty"}, expect: "{tmp}/c.csv is empty"}
+  - {interface: case file, args: "{eval} --run {run} --cases {tmp}/c.csv", files: {c.csv: "@binary"}, expect: "{tmp}/c.csv"}
+  - {interface: case file, args: "{eval} --run {run} --cases {tmp}/c.csv", files: {c.csv: "from,to\n0.25 1.75 0,5.25 1.75\n"}, expect: "header must name the columns start and goal"}
+  - {interface: case file, args: "{eval} --run {run} --cases {tmp}/c.csv", files: {c.csv: "start,goal\n"}, expect: "has no cases"}
+  - {interface: case file, args: "{eval} --run {run} --cases {tmp}/c.csv", files: {c.csv: "start,goal\n0.25 1.75 0\n"}, expect: "line 2: expected 2 columns"}
+  - {interface: case file, args: "{eval} --run {run} --cases {tmp}/c.csv", files: {c.csv: "start,goal\n0.25 1.75,5.25 1.75\n"}, expect: "line 2: start has 2 values, dubins_hallway expects 3"}
+  - {interface: case file, args: "{eval} --run {run} --cases {tmp}/c.csv", files: {c.csv: "start,goal\n0.25 1.75 0,5.25\n"}, expect: "line 2: goal has 1 values, dubins_hallway expects 2"}
+  - {interface: case file, args: "{eval} --run {run} --cases {tmp}/c.csv", files: {c.csv: "start,goal\nnan 1.75 0,5.25 1.75\n"}, expect: "'nan' is not a finite number"}
+  - {interface: case file, args: "{eval} --run {run} --cases {tmp}/c.csv", files: {c.csv: "start,goal\n0.25 1.75 inf,5.25 1.75\n"}, expect: "'inf' is not a finite number"}
+  - {interface: case file, args: "{eval} --run {run} --cases {tmp}/c.csv", files: {c.csv: "start,goal\n0.25 1.75 0,5.25 abc\n"}, expect: "'abc' is not a finite number"}
+  - {interface: case file, args: "{eval} --run {run} --cases {tmp}/c.csv", files: {c.csv: "start,goal\n0.25 1.75 0,5.25 1.75\n0.25 1.75 0,5.25 1.75\n0.1 0.1 0,5.25 1.75\n"}, expect: "line 4: start (0.100000, 0.100000) is in a wall"}
+  - {interface: case file, args: "{eval} --run {run} --cases {tmp}/c.csv", files: {c.csv: "start,goal\n0.25 1.75 0,99 99\n"}, expect: "line 2: goal (99.000000, 99.000000) is in a wall or outside the map"}
+  - {interface: case file, args: "{eval} --run {run} --cases {tmp}/c.csv", files: {c.csv: "start,goal\n0.25 1.75 0,1e40 1.75\n"}, expect: "'1e40' is not a finite number"}
+  # ---------- checkpoints and run folders (gcp_eval, gcp_probe, gcp_train --resume) ----------
+  - {interface: checkpoint, args: "{eval} --run {tmp}/run", damage: {file: checkpoint.bin, how: truncate}, expect: "{tmp}/run/checkpoint.bin"}
+  - {interface: checkpoint, args: "{eval} --run {tmp}/run", damage: {file: checkpoint.bin, how: flip}, expect: "{tmp}/run/checkpoint.bin"}
+  - {interface: checkpoint, args: "{eval} --run {tmp}/run", damage: {file: checkpoint.bin, how: flip_payload}, expect: "checksum"}
+  - {interface: checkpoint, args: "{eval} --run {tmp}/run", damage: {file: checkpoint.bin, how: empty}, expect: "{tmp}/run/checkpoint.bin"}
+  - {interface: checkpoint, args: "{eval} --run {tmp}/run", damage: {file: checkpoint.bin, how: zeros}, expect: "{tmp}/run/checkpoint.bin"}
+  - {interface: checkpoint, args: "{eval} --run {tmp}/run", damage: {file: checkpoint.bin, how: garbage_header}, expect: "{tmp}/run/checkpoint.bin"}
+  - {interface: checkpoint, args: "{eval} --run {tmp}/run --checkpoint best", damage: {file: best.bin, how: flip_payload}, expect: "checksum"}
+  - {interface: checkpoint, args: "{eval} --run {tmp}/run", damage: {file: checkpoint.bin, how: swap, from: gcp_final}, expect: "{tmp}/run/checkpoint.bin"}
+  - {interface: checkpoint, args: "{eval} --run {tmp}/run", damage: {file: checkpoint.bin, how: swap, from: maze}, expect: "{tmp}/run/checkpoint.bin"}
+  - {interface: checkpoint, args: "{eval} --run {tmp}/run", damage: {file: config.yaml, how: garbage_header}, expect: "{tmp}/run/config.yaml"}
+  - {interface: checkpoint, args: "{eval} --run {tmp}/run", damage: {file: config.yaml, how: empty}, expect: "{tmp}/run/config.yaml"}
+  - {interface: checkpoint, args: "{eval} --run {tmp}/missing", expect: "{tmp}/missing"}
+  - {interface: checkpoint, args: "{eval} --run {run} --checkpoint {tmp}/none.bin", expect: "{tmp}/none.bin"}
+  - {interface: checkpoint, args: "{eval} --run {run} --checkpoint {tmp}/c.bin", files: {c.bin: "@binary"}, expect: "{tmp}/c.bin"}
+  - {interface: checkpoint, args: "{probe} --run {tmp}/run --obs \"0.25 1.75 1 0\" --ag \"0.25 1.75\" --bg \"1.75 1.75\"", damage: {file: checkpoint.bin, how: flip_payload}, expect: "checksum"}
+  - {interface: checkpoint, args: "{train} --resume {tmp}/run", damage: {file: resume.bin, how: remove}, expect: "resume.bin"}
+  - {interface: checkpoint, args: "{train} --resume {tmp}/run", damage: {file: resume.bin, how: flip_payload}, exit: 0, expect: "checksum mismatch: the file is corrupt; resuming from the one before"}
+  - {interface: checkpoint, args: "{train} --resume {tmp}/run", damage: {file: resume.bin, how: truncate}, exit: 0, expect: "truncated or corrupt; resuming from the one before"}
+  - {interface: checkpoint, args: "{train} --resume {tmp}/run", damage: {file: resume.bin, how: garbage_header}, exit: 0, expect: "is not a gcp state file (no GCPSTATE header); resuming from the one before"}
