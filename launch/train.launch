@@ -10,7 +10,7 @@
   <arg name="out" doc="run folder to write (an absolute path: roslaunch runs nodes in ~/.ros)"/>
   <arg name="env" default="dubins_hallway" doc="environment name (a YAML in gcp_core's config/envs)"/>
   <arg name="agent" default="gcp2" doc="sac_her | sac_her_seq | gcp_final | gcp2 | gcp3 | ..."/>
-  <arg name="seed" default="0" doc="seed of the run; sim_node draws training episodes from the same seed's stream"/>
+  <arg name="seed" default="0" doc="seed of the run; its stream of training episodes is the agent's, handed to sim_node with each reset (draw_state), so a resumed agent draws on where it stopped"/>
   <arg name="steps" default="yaml" doc="environment steps (yaml: the environment YAML's train.steps, 100k for Dubins)"/>
   <arg name="random_steps" default="yaml" doc="uniform random actions before updates start (yaml: the environment YAML's)"/>
   <arg name="eval_every" default="yaml" doc="evaluation period in steps (yaml: the environment YAML's)"/>

@@ -9,7 +9,7 @@ if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
   # one gtest client per launch file
   foreach(t planner_service:planner sim_lockstep:sim_lockstep sim_envs:sim_envs execute:execute train:train faults:faults
-          bad_ros_inputs:bad_inputs)
+          bad_ros_inputs:bad_inputs resume_ros:resume)
     string(REPLACE ":" ";" parts ${t})
     list(GET parts 0 client)
     list(GET parts 1 launch)

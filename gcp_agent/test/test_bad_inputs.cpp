@@ -14,6 +14,8 @@
 #include <sstream>
 #include <vector>
 
+#include "gcp_core/util/files.h"
+
 #include "tool_run.h"
 
 namespace fs = std::filesystem;
@@ -27,18 +29,11 @@ std::string replaceAll(std::string s, const std::string& from, const std::string
   return s;
 }
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 /// Every file of a folder with its contents, to see that a refused input changed nothing.
 std::map<std::string, std::string> snapshot(const fs::path& dir) {
   std::map<std::string, std::string> files;
   for (const auto& e : fs::recursive_directory_iterator(dir))
-    if (e.is_regular_file()) files[fs::relative(e.path(), dir).string()] = slurp(e.path());
+    if (e.is_regular_file()) files[fs::relative(e.path(), dir).string()] = gcp::core::readFile(e.path());
   return files;
 }
 
@@ -51,7 +46,7 @@ std::string randomBytes(std::size_t n, unsigned seed) {
 
 /// Damage one file of a run folder the way a crash, a disk or a user would.
 void damage(const fs::path& file, const std::string& how, const fs::path& other) {
-  std::string bytes = slurp(file);
+  std::string bytes = gcp::core::readFile(file);
   if (how == "truncate") {
     bytes.resize(bytes.size() / 2);
   } else if (how == "flip") {  // 200 bit flips spread over the file
@@ -68,7 +63,7 @@ void damage(const fs::path& file, const std::string& how, const fs::path& other)
     const std::string g = randomBytes(64, 3);
     std::copy(g.begin(), g.end(), bytes.begin());
   } else if (how == "swap") {
-    bytes = slurp(other / file.filename());
+    bytes = gcp::core::readFile(other / file.filename());
   } else if (how == "remove") {
     fs::remove(file);
     fs::remove(file.string() + ".prev");

@@ -17,6 +17,8 @@
 #include <thread>
 #include <vector>
 
+#include "gcp_core/util/files.h"
+
 #include "tool_run.h"
 
 namespace fs = std::filesystem;
@@ -25,16 +27,9 @@ namespace {
 using gcp::test::Result;
 using gcp::test::run;
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 /// train.csv without its last column (steps_per_s, wall clock).
 std::string withoutWallClock(const fs::path& p) {
-  std::istringstream in(slurp(p));
+  std::istringstream in(gcp::core::readFile(p));
   std::string out;
   for (std::string line; std::getline(in, line);) out += line.substr(0, line.rfind(',')) + "\n";
   return out;
@@ -66,7 +61,7 @@ class Resume : public ::testing::Test {
   /// resume.bin records train.csv's size, which its wall-clock column changes).
   static void expectSameRun(const fs::path& a, const fs::path& b) {
     for (const char* f : {"config.yaml", "eval.csv", "transitions.csv", "checkpoint.bin", "best.bin"})
-      EXPECT_TRUE(slurp(a / f) == slurp(b / f)) << f << " of " << b << " differs from the uninterrupted run's";
+      EXPECT_TRUE(gcp::core::readFile(a / f) == gcp::core::readFile(b / f)) << f << " of " << b << " differs from the uninterrupted run's";
     EXPECT_EQ(withoutWallClock(a / "train.csv"), withoutWallClock(b / "train.csv"));
   }
   static fs::path dir_;
@@ -145,7 +140,7 @@ TEST_F(Resume, AFolderThatHoldsARunIsRefusedWithoutResumeOrForce) {
   EXPECT_NE(r.out.find("gcp_train: error: " + out.string() + " already holds a run (eval.csv): resume it (gcp_train --resume"),
             std::string::npos)
       << r.out;
-  EXPECT_TRUE(slurp(out / "checkpoint.bin") == slurp(dir_ / "full" / "checkpoint.bin")) << "the refused run changed the folder";
+  EXPECT_TRUE(gcp::core::readFile(out / "checkpoint.bin") == gcp::core::readFile(dir_ / "full" / "checkpoint.bin")) << "the refused run changed the folder";
   r = run(std::string(GCP_TRAIN) + " --resume " + out.string() + " --steps 10");
   EXPECT_EQ(r.code, 2) << r.out;
   EXPECT_NE(r.out.find("--resume continues a run as its config.yaml says; drop --steps"), std::string::npos) << r.out;
@@ -186,7 +181,7 @@ TEST_F(Resume, DamagedOrForeignCheckpointsAreNamedByTheEvaluator) {
   EXPECT_NE(r.out.find("shorter than a state file's header: truncated"), std::string::npos) << r.out;
   // the run's config.yaml says gcp_final: the checkpoint's own record of its agent is checked
   fs::copy_file(dir_ / "full" / "checkpoint.bin", out / "checkpoint.bin", fs::copy_options::overwrite_existing);
-  std::string yaml = slurp(out / "config.yaml");
+  std::string yaml = gcp::core::readFile(out / "config.yaml");
   yaml.replace(yaml.find("agent: gcp2"), 11, "agent: gcp_final");
   std::ofstream(out / "config.yaml") << yaml;
   r = run(eval);

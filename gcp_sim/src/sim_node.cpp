@@ -65,6 +65,12 @@ class SimRos {
       } else if (!req.start.empty() || !req.goal.empty()) {
         env_->resetTo(Eigen::Map<const core::Vector>(req.start.data(), static_cast<Eigen::Index>(req.start.size())),
                       Eigen::Map<const core::Vector>(req.goal.data(), static_cast<Eigen::Index>(req.goal.size())));
+      } else if (!req.draw_state.empty()) {  // the trainer's stream: a resumed or restarted agent draws on where it was
+        core::Rng draw;
+        draw.setBytes(std::string(req.draw_state.begin(), req.draw_state.end()), "reset's draw_state");
+        env_->reset(draw);
+        const std::string after = draw.bytes();
+        res.draw_state.assign(after.begin(), after.end());
       } else {
         env_->reset(rng_);
       }

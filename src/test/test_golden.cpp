@@ -18,18 +18,12 @@
 #include <sstream>
 
 #include "gcp_core/train/trainer.h"
+#include "gcp_core/util/files.h"
 
 using namespace gcp::core;
 namespace fs = std::filesystem;
 
 namespace {
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 std::string fnv1a(const std::string& bytes) {
   std::uint64_t h = 1469598103934665603ull;
   for (const unsigned char c : bytes) h = (h ^ c) * 1099511628211ull;
@@ -86,8 +80,8 @@ std::map<std::string, std::string> runHashes(const Case& c) {
   options.transitions = true;
   Trainer(TrainConfig::resolve(c.env, c.agent, over)).run(dir.string(), log, options);
   std::map<std::string, std::string> h;
-  for (const char* f : {"eval.csv", "transitions.csv", "checkpoint.bin", "best.bin", "config.yaml"}) h[f] = fnv1a(slurp(dir / f));
-  h["train.csv"] = fnv1a(withoutLastColumn(slurp(dir / "train.csv")));
+  for (const char* f : {"eval.csv", "transitions.csv", "checkpoint.bin", "best.bin", "config.yaml"}) h[f] = fnv1a(gcp::core::readFile(dir / f));
+  h["train.csv"] = fnv1a(withoutLastColumn(gcp::core::readFile(dir / "train.csv")));
   fs::remove_all(dir);
   return h;
 }

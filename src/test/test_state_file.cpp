@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "gcp_core/sac/sac.h"
+#include "gcp_core/util/files.h"
 #include "gcp_core/util/rng.h"
 #include "gcp_core/util/state_file.h"
 
@@ -19,13 +20,6 @@ fs::path scratch(const std::string& name) {
   const fs::path d = fs::temp_directory_path() / ("gcp_state_" + std::to_string(::getpid()));
   fs::create_directories(d);
   return d / name;
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
 }
 
 SacBatch batch(Rng& rng) {
@@ -93,7 +87,7 @@ TEST(StateFile, TruncationsBitFlipsAndForeignFilesAreRefusedWithTheFileNamed) {
   for (int i = 0; i < 300; ++i) w.pod(static_cast<double>(i));
   const fs::path f = scratch("damaged.bin");
   writeStateFile(f.string(), "test", 3, w.data());
-  const std::string good = slurp(f);
+  const std::string good = gcp::core::readFile(f);
   ASSERT_EQ(readError(f), "");
   int refused = 0, tried = 0;
   for (std::size_t cut = 0; cut < good.size(); cut += 37, ++tried) {

@@ -10,18 +10,12 @@
 #include "gcp_core/planner/planner.h"
 #include "gcp_core/train/episode_driver.h"
 #include "gcp_core/train/trainer.h"
+#include "gcp_core/util/files.h"
 
 using namespace gcp::core;
 namespace fs = std::filesystem;
 
 namespace {
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 TrainConfig tiny(const char* agent, std::uint64_t seed) {
   YAML::Node over;
   over["seed"] = seed;
@@ -47,20 +41,20 @@ TEST(Training, SameSeedGivesByteIdenticalEvalCsv) {
     Trainer(tiny(agent, 3)).run(a.string(), log);
     Trainer(tiny(agent, 3)).run(b.string(), log);
     Trainer(tiny(agent, 4)).run(c.string(), log);
-    const std::string ea = slurp(a / "eval.csv");
+    const std::string ea = gcp::core::readFile(a / "eval.csv");
     EXPECT_EQ(ea.rfind("step,success_rate,mean_time_to_goal,mean_return", 0), 0u);
     EXPECT_EQ(std::count(ea.begin(), ea.end(), '\n'), 5);  // header + steps 0, 500, 1000, 1500
-    EXPECT_EQ(ea, slurp(b / "eval.csv")) << agent;
-    EXPECT_EQ(slurp(a / "config.yaml"), slurp(b / "config.yaml"));
-    EXPECT_EQ(slurp(a / "checkpoint.bin"), slurp(b / "checkpoint.bin"));
+    EXPECT_EQ(ea, gcp::core::readFile(b / "eval.csv")) << agent;
+    EXPECT_EQ(gcp::core::readFile(a / "config.yaml"), gcp::core::readFile(b / "config.yaml"));
+    EXPECT_EQ(gcp::core::readFile(a / "checkpoint.bin"), gcp::core::readFile(b / "checkpoint.bin"));
     // train.csv agrees except for the wall-clock column
     auto strip = [](std::string s) {
       std::stringstream in(s), out;
       for (std::string line; std::getline(in, line);) out << line.substr(0, line.rfind(',')) << "\n";
       return out.str();
     };
-    EXPECT_EQ(strip(slurp(a / "train.csv")), strip(slurp(b / "train.csv")));
-    EXPECT_NE(strip(slurp(a / "train.csv")), strip(slurp(c / "train.csv")));  // the seed matters
+    EXPECT_EQ(strip(gcp::core::readFile(a / "train.csv")), strip(gcp::core::readFile(b / "train.csv")));
+    EXPECT_NE(strip(gcp::core::readFile(a / "train.csv")), strip(gcp::core::readFile(c / "train.csv")));  // the seed matters
     for (const auto& d : {a, b, c}) fs::remove_all(d);
   }
 }
@@ -75,7 +69,7 @@ TEST(Training, CheckpointReproducesTheLastEvaluation) {
   Trainer fresh(TrainConfig::fromYaml(YAML::LoadFile((d / "config.yaml").string())));
   EXPECT_EQ(loadCheckpoint((d / "checkpoint.bin").string(), fresh.sac()).step, 1500);
   const EvalSummary s = fresh.evaluateNow(1500, false), det = fresh.evaluateNow(1500, true);
-  const std::string eval = slurp(d / "eval.csv");
+  const std::string eval = gcp::core::readFile(d / "eval.csv");
   const std::string last = eval.substr(eval.rfind("1500,"));
   std::ostringstream expect;
   expect << "1500," << s.success_rate << ",";
@@ -89,13 +83,15 @@ TEST(Training, CheckpointReproducesTheLastEvaluation) {
 }
 
 namespace {
-/// A simulator apart from the trainer: its own Env and its own copy of the env stream, stepped only
-/// when the trainer collects the result (as sim_node is, while the trainer updates).
+/// A simulator apart from the trainer: its own Env, drawing with a copy of the trainer's stream that it hands back
+/// (as sim_node does), stepped only when the trainer collects the result (as sim_node is, while the trainer updates).
 class DeferredSource : public StepSource {
  public:
-  explicit DeferredSource(const TrainConfig& c) : env_(makeEnv(c.env_config)), rng_(RunRngs(c.seed).env) {}
-  EpisodeStart reset() override {
-    env_->reset(rng_);
+  explicit DeferredSource(const TrainConfig& c) : env_(makeEnv(c.env_config)) {}
+  EpisodeStart reset(Rng& draw) override {
+    Rng copy = draw;
+    env_->reset(copy);
+    draw = copy;
     return {env_->observation(), env_->achievedGoal(), env_->envGoal()};
   }
   EpisodeStart resetTo(const EvalCase& c) override {
@@ -111,7 +107,6 @@ class DeferredSource : public StepSource {
 
  private:
   std::unique_ptr<Env> env_;
-  Rng rng_;
   Vector action_;
 };
 
@@ -148,11 +143,11 @@ TEST(Training, ExternalStepSourceGivesTheSameRunAndTransitions) {
   opt.log_prefix = "agent_node";
   Trainer(cfg).run(b.string(), log, opt);
 
-  const std::string ta = slurp(a / "transitions.csv");
+  const std::string ta = gcp::core::readFile(a / "transitions.csv");
   EXPECT_EQ(std::count(ta.begin(), ta.end(), '\n'), 1 + 1500);  // header + one row per step
-  EXPECT_EQ(ta, slurp(b / "transitions.csv"));
-  EXPECT_EQ(slurp(a / "eval.csv"), slurp(b / "eval.csv"));
-  EXPECT_EQ(slurp(a / "checkpoint.bin"), slurp(b / "checkpoint.bin"));  // the learner ends in the same state
+  EXPECT_EQ(ta, gcp::core::readFile(b / "transitions.csv"));
+  EXPECT_EQ(gcp::core::readFile(a / "eval.csv"), gcp::core::readFile(b / "eval.csv"));
+  EXPECT_EQ(gcp::core::readFile(a / "checkpoint.bin"), gcp::core::readFile(b / "checkpoint.bin"));  // the learner ends in the same state
   EXPECT_EQ(sim.steps, 1500);
   EXPECT_EQ(obs.calls, 1500);
   EXPECT_EQ(obs.last.step, 1500);
@@ -162,7 +157,7 @@ TEST(Training, ExternalStepSourceGivesTheSameRunAndTransitions) {
   EXPECT_GT(obs.last.episodes, 1500 / 50 - 1);
   EXPECT_NE(log.str().find("[agent_node] step 1500/1500"), std::string::npos);
   // train.csv: header and one row per 1000 steps
-  const std::string tr = slurp(b / "train.csv");
+  const std::string tr = gcp::core::readFile(b / "train.csv");
   EXPECT_EQ(std::count(tr.begin(), tr.end(), '\n'), 2);
   for (const auto& d : {a, b}) fs::remove_all(d);
 }
@@ -182,10 +177,10 @@ TEST(Training, EveryEnvironmentTrainsAndEvaluatesTheSameForASeed) {
     std::ostringstream log;
     Trainer(cfg).run(a.string(), log);
     Trainer(cfg).run(b.string(), log);
-    const std::string ea = slurp(a / "eval.csv");
+    const std::string ea = gcp::core::readFile(a / "eval.csv");
     EXPECT_EQ(std::count(ea.begin(), ea.end(), '\n'), 4) << env;  // header + steps 0, 200, 400
-    EXPECT_EQ(ea, slurp(b / "eval.csv")) << env;
-    EXPECT_EQ(slurp(a / "checkpoint.bin"), slurp(b / "checkpoint.bin")) << env;
+    EXPECT_EQ(ea, gcp::core::readFile(b / "eval.csv")) << env;
+    EXPECT_EQ(gcp::core::readFile(a / "checkpoint.bin"), gcp::core::readFile(b / "checkpoint.bin")) << env;
     if (std::string(env) == "gc_humanoid_walk") {
       // an untrained humanoid falls in every evaluation episode: each return holds the fall reward
       std::stringstream in(ea);
@@ -255,7 +250,7 @@ TEST(Training, PlannerRefusalsAreCountedLoggedOncePerKindAndSurvived) {
     EXPECT_EQ(text.find(line, at + 1), std::string::npos) << kind << " logged more than once";
     EXPECT_NE(text.find("is in the refused band", at), std::string::npos);
   }
-  EXPECT_GT(refusalsIn(slurp(d / "train.csv")), 10);
+  EXPECT_GT(refusalsIn(gcp::core::readFile(d / "train.csv")), 10);
   fs::remove_all(d);
 }
 
@@ -265,8 +260,7 @@ TEST(EpisodeDriver, ARefusedReplanEndsTheEpisodeAsATruncatedFailure) {
   const TrainConfig cfg = tiny("gcp2", 0);
   auto env = makeEnv(cfg.env_config);
   const RefusingPlanner planner(makePlanner(cfg.env_config, *env), 1.6f, 1.9f);
-  Rng rng(0);
-  LocalStepSource source(*env, rng);
+  LocalStepSource source(*env);
   EpisodeDriver d(source, *env, planner, AgentSpec::parse("gcp2"));
   d.resetTo(env->evalCases().back());  // (5.25, 1.75): straight on
   int steps = 0;

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 #include <ros/ros.h>
 
+#include <cstdlib>
 #include <map>
 #include <mutex>
 #include <vector>
@@ -89,5 +90,27 @@ class GraphWatch {
   int running_reports_ = 0;
   ros::Subscriber state_sub_, switch_sub_, status_sub_;
 };
+
+/// The latest status's step (0 before the first).
+inline std::uint64_t stepNow(GraphWatch& watch) {
+  const auto s = watch.status();
+  return s ? s->steps : 0;
+}
+
+/// Wait until the agent has trained past `step` (statuses come at 1 Hz); false on time-out.
+inline bool waitStep(GraphWatch& watch, std::uint64_t step, double seconds) {
+  const ros::WallTime give_up = ros::WallTime::now() + ros::WallDuration(seconds);
+  while (ros::ok() && ros::WallTime::now() < give_up) {
+    if (stepNow(watch) > step) return true;
+    ros::WallDuration(0.1).sleep();
+  }
+  return false;
+}
+
+/// SIGKILL the process of the node `name` (roslaunch gives it the argument __name:=name), as a crash would.
+inline void killNode(const std::string& exe, const std::string& name) {
+  const std::string cmd = "pkill -KILL -f '" + exe + ".*__name:=" + name + "( |$)'";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+}
 
 }  // namespace gcp::test

@@ -139,6 +139,13 @@ TEST(BadRosInputs, BadResetsAreRefusedAndTheEpisodeGoesOn) {
     const auto r = reset(start, goal);
     count("sim_node reset service", !r.response.success && !r.response.message.empty(), "reset accepted: " + r.response.message);
   }
+  for (const std::size_t n : {1u, 36u, 1000u}) {  // a random stream is 41 bytes
+    gcp_msgs::Reset r;
+    r.request.draw_state.assign(n, 7);
+    ASSERT_TRUE(ros::service::call("reset", r));
+    count("sim_node reset service", !r.response.success && r.response.message.find("draw_state") != std::string::npos,
+          "draw_state of " + std::to_string(n) + " bytes: " + r.response.message);
+  }
   for (const std::uint32_t c : {5u, 9u, 4294967295u}) {
     gcp_msgs::Reset r;
     r.request.use_eval_case = true;

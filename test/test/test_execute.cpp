@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "gcp_core/env/registry.h"
+#include "gcp_core/util/files.h"
 #include "graph_watch.h"
 
 using namespace gcp;
@@ -23,13 +24,6 @@ TEST(Execute, ReachesTheEvaluationGoalsAndSwitchesOnlyAtReachedGoals) {
   watch.expectSwitchesAtReachedGoals(*core::makeEnv(core::loadEnvConfig("dubins_hallway")));
 }
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 TEST(Execute, WritesTheResultsCsvGcpEvalWritesForTheSameRunAndCases) {
   ros::NodeHandle nh;
   test::GraphWatch watch(nh);
@@ -41,8 +35,8 @@ TEST(Execute, WritesTheResultsCsvGcpEvalWritesForTheSameRunAndCases) {
   const std::string ref = ros_out + "_gcp_eval";
   const std::string cmd = std::string(GCP_EVAL) + " --run " + run + " --deterministic --out " + ref + " > /dev/null 2>&1";
   ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
-  for (int i = 0; i < 50 && slurp(ros_out + "/results.csv").empty(); ++i) ros::WallDuration(0.1).sleep();  // written after the status
-  const std::string ros = slurp(ros_out + "/results.csv"), eval = slurp(ref + "/results.csv");
+  for (int i = 0; i < 50 && gcp::core::readFile(ros_out + "/results.csv").empty(); ++i) ros::WallDuration(0.1).sleep();  // written after the status
+  const std::string ros = gcp::core::readFile(ros_out + "/results.csv"), eval = gcp::core::readFile(ref + "/results.csv");
   EXPECT_EQ(std::count(eval.begin(), eval.end(), '\n'), 6) << eval;  // header + the five Dubins cases, once each
   EXPECT_EQ(ros, eval) << "agent_node's results.csv differs from gcp_eval's";
 }

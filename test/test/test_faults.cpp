@@ -5,7 +5,6 @@
 #include <ros/ros.h>
 #include <rosgraph_msgs/Log.h>
 
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <mutex>
@@ -16,28 +15,6 @@
 namespace fs = std::filesystem;
 
 namespace {
-/// The latest status's step (0 before the first).
-std::uint64_t stepNow(gcp::test::GraphWatch& watch) {
-  const auto s = watch.status();
-  return s ? s->steps : 0;
-}
-
-/// Wait until the agent has trained past `step` (statuses come at 1 Hz); false on time-out.
-bool waitStep(gcp::test::GraphWatch& watch, std::uint64_t step, double seconds) {
-  const ros::WallTime give_up = ros::WallTime::now() + ros::WallDuration(seconds);
-  while (ros::ok() && ros::WallTime::now() < give_up) {
-    if (stepNow(watch) > step) return true;
-    ros::WallDuration(0.1).sleep();
-  }
-  return false;
-}
-
-/// SIGKILL the process of the node `name` (roslaunch gives it the argument __name:=name), as a crash would.
-void killNode(const std::string& exe, const std::string& name) {
-  const std::string cmd = "pkill -KILL -f '" + exe + ".*__name:=" + name + "( |$)'";
-  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
-}
-
 std::string lastLine(const fs::path& p) {
   std::ifstream in(p);
   std::string line, last;
@@ -61,12 +38,12 @@ TEST(Faults, KilledSimPlannerAndAgentAreSurvivedAndTheRunFinishesItsBudget) {
   ASSERT_TRUE(ros::param::get("~out", out));
   ASSERT_TRUE(ros::param::get("~steps", steps));
   // statuses come at 1 Hz, which is hundreds of steps here: the kills are thousands of steps apart
-  ASSERT_TRUE(waitStep(watch, 1000, 120)) << "the agent did not train past step 1000";
-  killNode("sim_node", "sim");
-  ASSERT_TRUE(waitStep(watch, 4000, 120)) << "no progress to step 4000 after sim_node was killed and respawned";
-  killNode("planner_node", "planner");
-  ASSERT_TRUE(waitStep(watch, 7000, 120)) << "no progress to step 7000 after planner_node was killed and respawned";
-  killNode("agent_node", "agent");  // after several evaluations, so a resume state exists
+  ASSERT_TRUE(gcp::test::waitStep(watch, 1000, 120)) << "the agent did not train past step 1000";
+  gcp::test::killNode("sim_node", "sim");
+  ASSERT_TRUE(gcp::test::waitStep(watch, 4000, 120)) << "no progress to step 4000 after sim_node was killed and respawned";
+  gcp::test::killNode("planner_node", "planner");
+  ASSERT_TRUE(gcp::test::waitStep(watch, 7000, 120)) << "no progress to step 7000 after planner_node was killed and respawned";
+  gcp::test::killNode("agent_node", "agent");  // after several evaluations, so a resume state exists
   ASSERT_TRUE(watch.waitDone(300)) << "the respawned agent did not finish";
   EXPECT_EQ(watch.status()->steps, static_cast<std::uint64_t>(steps));
   ros::WallDuration(1.0).sleep();  // the last /rosout messages

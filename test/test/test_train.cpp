@@ -18,6 +18,7 @@
 
 #include "gcp_core/env/registry.h"
 #include "gcp_core/train/trainer.h"
+#include "gcp_core/util/files.h"
 #include "gcp_core/util/yaml_util.h"
 #include "graph_watch.h"
 
@@ -25,13 +26,6 @@ using namespace gcp;
 namespace fs = std::filesystem;
 
 namespace {
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 std::string param(const std::string& name) {
   std::string v;
   if (!ros::param::get("~" + name, v)) ADD_FAILURE() << "train.test sets no string ~" << name;
@@ -94,11 +88,11 @@ TEST(Train, TheRosRunIsGcpTrainsRunAndItsBagHoldsEverySwitch) {
   opt.transitions = true;
   core::Trainer(core::TrainConfig::resolve(param("env"), param("agent"), over)).run(ref.string(), log, opt);
   for (const char* f : {"config.yaml", "transitions.csv", "eval.csv", "checkpoint.bin"}) {
-    const std::string a = slurp(out / f), b = slurp(ref / f);
+    const std::string a = gcp::core::readFile(out / f), b = gcp::core::readFile(ref / f);
     EXPECT_FALSE(a.empty()) << out / f;
     EXPECT_TRUE(a == b) << f << " differs between the ROS run " << out << " and gcp_train's " << ref;
   }
-  const std::string tr = slurp(out / "transitions.csv");
+  const std::string tr = gcp::core::readFile(out / "transitions.csv");
   EXPECT_EQ(std::count(tr.begin(), tr.end(), '\n'), steps + 1);
 
   // the recorder closes its bag on shutdown

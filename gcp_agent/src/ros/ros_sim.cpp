@@ -25,7 +25,17 @@ void RosSim::connect(double seconds) {
   }
 }
 
-core::EpisodeStart RosSim::reset() { return start(gcp_msgs::Reset::Request()); }
+core::EpisodeStart RosSim::reset(core::Rng& draw) {
+  gcp_msgs::Reset::Request req;
+  const std::string state = draw.bytes();
+  req.draw_state.assign(state.begin(), state.end());
+  gcp_msgs::Reset::Response res;
+  const core::EpisodeStart s = start(req, &res);
+  if (res.draw_state.empty())
+    throw core::UsageError("sim_node answered a training draw without its draw_state: it is older than this agent_node; rebuild both");
+  draw.setBytes(std::string(res.draw_state.begin(), res.draw_state.end()), "sim_node's reset answer");
+  return s;
+}
 
 core::EpisodeStart RosSim::resetTo(const core::EvalCase& c) {
   gcp_msgs::Reset::Request req;
@@ -71,7 +81,7 @@ core::StepResult RosSim::finish() {
   return toStepResult(last_, rules_);
 }
 
-core::EpisodeStart RosSim::start(gcp_msgs::Reset::Request req) {
+core::EpisodeStart RosSim::start(gcp_msgs::Reset::Request req, gcp_msgs::Reset::Response* response) {
   gcp_msgs::Reset srv;
   srv.request = std::move(req);
   callPatiently(reset_, srv, "reset", "sim_node", patience_);
@@ -79,6 +89,7 @@ core::EpisodeStart RosSim::start(gcp_msgs::Reset::Request req) {
   if (action_pub_.getNumSubscribers() == 0 || state_sub_.getNumPublishers() == 0) connect(patience_.total_s);
   if (!srv.response.success) throw core::UsageError("sim_node refused the reset: " + srv.response.message);
   last_ = srv.response.state;
+  if (response != nullptr) *response = srv.response;
   return toEpisodeStart(last_, rules_);
 }
 

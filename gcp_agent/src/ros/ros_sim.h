@@ -31,7 +31,8 @@ class RosSim : public core::StepSource {
   /// Wait until sim_node serves reset and both topics are connected; throws after `seconds`.
   void connect(double seconds);
 
-  core::EpisodeStart reset() override;
+  /// A training draw made by sim_node with `draw`'s state, which comes back advanced.
+  core::EpisodeStart reset(core::Rng& draw) override;
   core::EpisodeStart resetTo(const core::EvalCase& c) override;
   void begin(const core::Vector& action) override;
   core::StepResult finish() override;
@@ -40,7 +41,7 @@ class RosSim : public core::StepSource {
   const gcp_msgs::State& last() const { return last_; }
 
  private:
-  core::EpisodeStart start(gcp_msgs::Reset::Request req);
+  core::EpisodeStart start(gcp_msgs::Reset::Request req, gcp_msgs::Reset::Response* response = nullptr);
   void onState(const gcp_msgs::State& s);
   /// Wait for the state (episode, step), dropping older ones (the reset state also comes on the topic).
   gcp_msgs::State next(std::uint32_t episode, std::uint32_t step);

@@ -70,7 +70,7 @@ EpisodeOutcome runEpisode(StepSource& source, const Env& rules, Policy& policy, 
 }
 
 EpisodeOutcome runEpisode(Env& env, Policy& policy, const EvalCase& c, Rng& rng, bool deterministic, bool record) {
-  LocalStepSource local(env, rng);  // never draws: every episode starts from the case
+  LocalStepSource local(env);  // every episode starts from the case
   return runEpisode(local, env, policy, c, rng, deterministic, record);
 }
 

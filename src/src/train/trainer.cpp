@@ -60,7 +60,7 @@ void Trainer::run(const std::string& out, std::ostream& log, const RunOptions& o
     return;
   }
   ProgressLine line(log, options.log_prefix, config_.progress_seconds, config_.steps, progress.step);
-  LocalStepSource local(*env_, rngs_.env);  // env_ holds the rules (goal reached, failure) whichever simulator steps
+  LocalStepSource local(*env_);  // env_ holds the rules (goal reached, failure) whichever simulator steps
   EpisodeDriver driver(options.source != nullptr ? *options.source : local, *env_, policy_->planner(), policy_->spec());
   bool snapshot_due = false, in_episode = false;
   auto evaluateAt = [&](long step) {
@@ -224,7 +224,7 @@ bool Trainer::receive(EpisodeDriver& driver, TrainObserver* observer, long step)
 void Trainer::startEpisode(EpisodeTally& tally, EpisodeDriver& driver, EpisodeWriter& writer, TrainCsv& csv) {
   for (int tries = 1;; ++tries) {
     try {
-      tally.start(driver, writer);
+      tally.start(driver, writer, rngs_.env);
       return;
     } catch (const PlanRefused& e) {
       if (tries == 1000) throw UsageError("the planner refused 1000 training starts in a row; the last: " + std::string(e.what()));
@@ -240,8 +240,8 @@ void Trainer::noteRefusal(const std::string& kind, const std::string& message) {
         << " (counted in train.csv, planner_refusals; only the first of each kind is logged)" << std::endl;
 }
 
-void EpisodeTally::start(EpisodeDriver& driver, EpisodeWriter& writer) {
-  driver.reset();
+void EpisodeTally::start(EpisodeDriver& driver, EpisodeWriter& writer, Rng& draw) {
+  driver.reset(draw);
   writer.begin(driver.obs(), driver.achievedGoal(), driver.envGoal());
   ret = 0;
   success = false;

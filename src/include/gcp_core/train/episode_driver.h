@@ -17,8 +17,8 @@ class EpisodeDriver {
   /// `rules`: the environment whose goal test the tracker uses (the simulator's, wherever it runs).
   EpisodeDriver(StepSource& source, const Env& rules, const Planner& planner, const AgentSpec& spec);
 
-  /// A training episode (the source draws start and goal).
-  void reset() { start(source_.reset()); }
+  /// A training episode (the source draws start and goal with `draw`).
+  void reset(Rng& draw) { start(source_.reset(draw)); }
   /// An episode from a case.
   void resetTo(const EvalCase& c) { start(source_.resetTo(c)); }
 

@@ -26,8 +26,10 @@ struct EpisodeStart {
 class StepSource {
  public:
   virtual ~StepSource() = default;
-  /// Start a training episode: start and goal drawn from the environment's training distribution.
-  virtual EpisodeStart reset() = 0;
+  /// Start a training episode: start and goal drawn from the environment's training distribution with `draw`, the
+  /// trainer's stream (advanced by the draw), so that a run is the same, and resumes the same, wherever it is
+  /// simulated: a simulator in another process draws with the state it is handed and hands back the state after.
+  virtual EpisodeStart reset(Rng& draw) = 0;
   /// Start an episode from a given start and goal (an evaluation case); throws UsageError if either is invalid.
   virtual EpisodeStart resetTo(const EvalCase& c) = 0;
   /// Hand the action of the current state to the simulator.
@@ -36,12 +38,12 @@ class StepSource {
   virtual StepResult finish() = 0;
 };
 
-/// Steps an Env in the calling thread, drawing training episodes from `rng` (what gcp_train uses).
+/// Steps an Env in the calling thread (what gcp_train uses).
 class LocalStepSource : public StepSource {
  public:
-  LocalStepSource(Env& env, Rng& rng) : env_(env), rng_(rng) {}
-  EpisodeStart reset() override {
-    env_.reset(rng_);
+  explicit LocalStepSource(Env& env) : env_(env) {}
+  EpisodeStart reset(Rng& draw) override {
+    env_.reset(draw);
     return current();
   }
   EpisodeStart resetTo(const EvalCase& c) override {
@@ -54,7 +56,6 @@ class LocalStepSource : public StepSource {
 
  private:
   Env& env_;
-  Rng& rng_;
   StepResult result_;
 };
 

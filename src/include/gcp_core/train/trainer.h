@@ -27,8 +27,8 @@ struct EpisodeTally {
   long episode = 0;
   double ret = 0;
   bool success = false;
-  /// Start the next training episode.
-  void start(EpisodeDriver& driver, EpisodeWriter& writer);
+  /// Start the next training episode, its start and goal drawn with `draw`.
+  void start(EpisodeDriver& driver, EpisodeWriter& writer, Rng& draw);
   void add(const StepResult& r, const Env& rules);
 };
 

@@ -74,6 +74,18 @@ class Rng {
     spare_ = r.pod<double>("random stream");
     has_spare_ = r.pod<std::uint8_t>("random stream") != 0;
   }
+  /// The state as bytes (save's layout), to hand a stream to another process; setBytes throws StateFileError,
+  /// naming `origin`, unless the bytes are exactly one stream.
+  std::string bytes() const {
+    StateWriter w;
+    save(w);
+    return w.data();
+  }
+  void setBytes(std::string bytes, const std::string& origin) {
+    StateReader r(std::move(bytes), origin);
+    load(r);
+    r.expectEnd();
+  }
 
  private:
   static std::uint64_t rotl(std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
