@@ -42,9 +42,12 @@ if(CATKIN_ENABLE_TESTING)
     test/test_training.cpp
     test/test_golden.cpp
     test/test_state_file.cpp
+    test/test_fuzz_regressions.cpp
+    fuzz/entries.cpp
   )
   target_link_libraries(gcp_core_tests gcp_core gtest_main)
-  target_compile_definitions(gcp_core_tests PRIVATE GCP_TEST_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/test")
+  target_compile_definitions(gcp_core_tests PRIVATE GCP_TEST_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/test"
+                             GCP_FUZZ_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fuzz")
 endif()
 
 install(TARGETS gcp_core ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION} LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})

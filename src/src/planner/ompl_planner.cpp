@@ -299,7 +299,7 @@ OmplPlanner OmplPlanner::fromYaml(const YAML::Node& node, const GridMap& map, do
   if (node && !node.IsNull()) {
     if (!node.IsMap()) throw UsageError("ompl must be a map");
     for (const auto& kv : node) {
-      const auto key = kv.first.as<std::string>();
+      const auto key = keyOf(kv.first, "ompl");
       const std::string what = "ompl." + key;
       if (key == "algorithm")
         o.algorithm = as<std::string>(kv.second, what);

@@ -17,7 +17,7 @@ void checkKeys(const YAML::Node& n, const std::set<std::string>& keys, const std
   if (!n) return;
   if (!n.IsMap()) throw UsageError(where + " must be a map");
   for (const auto& kv : n) {
-    const auto k = kv.first.as<std::string>();
+    const auto k = keyOf(kv.first, where);
     if (!keys.count(k)) throw UsageError("unknown key " + where + "." + k);
   }
 }
@@ -26,10 +26,10 @@ void checkKeys(const YAML::Node& n, const std::set<std::string>& keys, const std
 void overlay(YAML::Node& dst, const YAML::Node& src) {
   if (!src) return;
   for (const auto& kv : src) {
-    const auto k = kv.first.as<std::string>();
+    const auto k = keyOf(kv.first, "config");
     if ((k == "sac" || k == "her") && kv.second.IsMap()) {
       YAML::Node sub = dst[k];
-      for (const auto& s : kv.second) sub[s.first.as<std::string>()] = YAML::Clone(s.second);
+      for (const auto& s : kv.second) sub[keyOf(s.first, "config." + k)] = YAML::Clone(s.second);
     } else {
       dst[k] = YAML::Clone(kv.second);
     }
@@ -41,7 +41,7 @@ void overlay(YAML::Node& dst, const YAML::Node& src) {
 void mergeEnv(YAML::Node dst, const YAML::Node& src, const std::string& where) {
   if (!src.IsMap()) throw UsageError(where + " must be a map");
   for (const auto& kv : src) {
-    const auto k = kv.first.as<std::string>();
+    const auto k = keyOf(kv.first, where);
     if (!dst[k]) throw UsageError("unknown key " + where + "." + k + ": the environment's YAML has no such key");
     YAML::Node sub = dst[k];
     if (kv.second.IsMap() && sub.IsMap())

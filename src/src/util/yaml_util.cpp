@@ -36,6 +36,11 @@ Vector asVector(const YAML::Node& node, const std::string& what, int size) {
   return v;
 }
 
+std::string keyOf(const YAML::Node& key, const std::string& where) {
+  if (!key.IsScalar()) throw UsageError(where + " has a key that is not a name (a list or map used as a key)");
+  return key.Scalar();
+}
+
 double numberIn(const YAML::Node& node, const std::string& what, double lo, double hi, bool open_lo) {
   const double v = as<double>(node, what);
   if ((open_lo ? v > lo : v >= lo) && v <= hi) return v;  // false for NaN

@@ -1,0 +1,2 @@
+physics:
+  mass_pole: 0.2

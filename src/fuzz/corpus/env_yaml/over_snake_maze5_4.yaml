@@ -1,0 +1,3 @@
+ball:
+  radius: 0.1
+  mass: 4.19

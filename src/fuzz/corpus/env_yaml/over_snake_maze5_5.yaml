@@ -1,0 +1,2 @@
+dynamics:
+  max_speed: 5

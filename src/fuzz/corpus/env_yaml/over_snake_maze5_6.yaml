@@ -1,0 +1,1 @@
+train_episode_steps: 100

@@ -1,0 +1,7 @@
+// libFuzzer target: gcp::fuzz::checkpoint (entries.h). Built and run by scripts/fuzz.
+#include "entries.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  gcp::fuzz::checkpoint(data, size);
+  return 0;
+}
