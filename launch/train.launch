@@ -23,7 +23,8 @@
   <arg name="bag" default="auto" doc="rosbag path when record is true (auto: train.bag in the run folder)"/>
   <arg name="listeners" default="$(eval 1 if arg('record') else 0)" doc="nodes the agent waits for on goal_switch before it starts (the recorder, a test)"/>
   <arg name="rviz" default="false" doc="open rviz with the map, agent frame, plan and goal (Debian package rviz)"/>
-  <arg name="resume" default="false" doc="continue the run in out from its resume.bin, as its config.yaml says (after a crash or Ctrl-C)"/>
+  <arg name="resume" default="false" doc="continue the run in out from its resume.bin, as its config.yaml says (after a crash or Ctrl-C); auto: when out has one"/>
+  <arg name="respawn" default="false" doc="restart agent_node when it dies (use with resume:=auto and required:=false: it continues from its resume.bin)"/>
   <arg name="force" default="false" doc="replace the run already in out (without it, or resume, such a folder is refused)"/>
   <arg name="required" default="true" doc="end the launch when the agent finishes (false keeps the graph up, as tests need)"/>
 
@@ -36,7 +37,7 @@
     <param name="mode" value="lockstep"/>
     <param name="seed" value="$(arg seed)"/>
   </node>
-  <node pkg="gcp_agent" type="agent_node" name="agent" output="screen" required="$(arg required)">
+  <node pkg="gcp_agent" type="agent_node" name="agent" output="screen" required="$(arg required)" respawn="$(arg respawn)" respawn_delay="1">
     <param name="mode" value="train"/>
     <param name="out" value="$(arg out)"/>
     <param name="env" value="$(arg env)"/>

@@ -19,4 +19,5 @@ if(CATKIN_ENABLE_TESTING)
   # execute_test compares agent_node's results.csv with gcp_eval's
   target_compile_definitions(execute_test PRIVATE GCP_EVAL="$<TARGET_FILE:gcp_eval>")
   add_dependencies(execute_test gcp_eval)
+  target_compile_definitions(resume_ros_test PRIVATE GCP_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}/test")
 endif()

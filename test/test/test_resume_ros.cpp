@@ -1,6 +1,7 @@
-// resume.test: agent_node is killed with SIGKILL at a random step after its first resume state and respawned with
-// resume auto; the run it finishes must be gcp_train's uninterrupted run of the same seed and config, byte for
-// byte: config, evaluations, every stored transition, train.csv less its wall-clock column, and the final networks.
+// resume.test: train.launch's agent_node is killed with SIGKILL at a random step after its first resume state and
+// restarted (respawn:=true resume:=auto); the run it finishes must be gcp_train's uninterrupted run of the same seed
+// and config, byte for byte: config, evaluations, every stored transition, train.csv less its wall-clock column, and
+// the final networks.
 #include <gtest/gtest.h>
 #include <ros/ros.h>
 
@@ -10,6 +11,7 @@
 #include <sstream>
 
 #include "gcp_core/train/trainer.h"
+#include "gcp_core/util/yaml_util.h"
 #include "gcp_core/util/files.h"
 #include "graph_watch.h"
 
@@ -39,13 +41,12 @@ TEST(ResumeRos, AKilledAgentResumesIntoTheUninterruptedRun) {
   ASSERT_TRUE(watch.waitDone(300)) << "the respawned agent did not finish";
   ASSERT_EQ(watch.status()->steps, 6000u);
 
-  YAML::Node over;  // resume.test's agent parameters, as config.yaml overrides
+  // resume.test's agent parameters, as config.yaml overrides
+  YAML::Node over = gcp::core::loadYamlFile(GCP_TEST_DIR "/resume_params.yaml");
   over["seed"] = 5;
   over["steps"] = 6000;
   over["random_steps"] = 500;
   over["eval_every"] = 1000;
-  over["sac"]["hidden"] = std::vector<int>{32, 32};
-  over["sac"]["batch_size"] = 32;
   const fs::path ref = out + "_gcp_train";
   fs::remove_all(ref);
   std::ostringstream log;
