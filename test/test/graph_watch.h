@@ -107,9 +107,14 @@ inline bool waitStep(GraphWatch& watch, std::uint64_t step, double seconds) {
   return false;
 }
 
-/// SIGKILL the process of the node `name` (roslaunch gives it the argument __name:=name), as a crash would.
+/// SIGKILL the process of the node `name` of this launch, as a crash would. roslaunch gives a node the arguments
+/// __name:=name and __log:=.../RUN_ID/name-N.log: matching the launch's /run_id leaves alone any other graph on the
+/// machine (a user's training, another test) whose node has the same name.
 inline void killNode(const std::string& exe, const std::string& name) {
-  const std::string cmd = "pkill -KILL -f '" + exe + ".*__name:=" + name + "( |$)'";
+  std::string run_id;
+  ASSERT_TRUE(ros::param::get("/run_id", run_id)) << "no /run_id: not under roslaunch?";
+  // "[a]gent_node": the pattern must not match the shell that runs pkill, whose command line holds it
+  const std::string cmd = "pkill -KILL -f '[" + exe.substr(0, 1) + "]" + exe.substr(1) + " .*__name:=" + name + " .*/" + run_id + "/'";
   ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
 }
 
