@@ -42,6 +42,35 @@ TEST(RosSimSeam, StatesBecomeStepResultsWithEveryFlag) {
   EXPECT_THROW(agent::toStepResult(s, dubins()), std::runtime_error);
 }
 
+TEST(RosSimSeam, MalformedStatesAreNamedSoThatTheyAreDroppedNotTrainedOn) {
+  gcp_msgs::State s;
+  s.step = 3;
+  s.observation = {1.f, 1.75f, 1.f, 0.f};
+  s.achieved_goal = {1.f, 1.75f};
+  s.env_goal = {5.25f, 1.75f};
+  s.achieved_path = {0.9f, 1.75f, 1.f, 1.75f};
+  EXPECT_EQ(agent::malformed(s, dubins()), "");
+  auto bad = s;
+  bad.observation.pop_back();
+  EXPECT_EQ(agent::malformed(bad, dubins()), "its observation has 3 values, dubins_hallway has 4");
+  bad = s;
+  bad.achieved_goal = {1.f};
+  EXPECT_EQ(agent::malformed(bad, dubins()), "its achieved goal has 1 values, dubins_hallway has 2");
+  bad = s;
+  bad.achieved_path = {1.f, 1.75f, 1.f};
+  EXPECT_EQ(agent::malformed(bad, dubins()), "its achieved path has 3 values, not whole goals");
+  bad = s;
+  bad.observation[2] = std::nanf("");
+  EXPECT_EQ(agent::malformed(bad, dubins()), "it holds a NaN or infinite value");
+  bad = s;
+  bad.reward = INFINITY;
+  EXPECT_EQ(agent::malformed(bad, dubins()), "its reward is not finite");
+  bad = s;
+  bad.step = 0;  // a reset state has no path
+  bad.achieved_path.clear();
+  EXPECT_EQ(agent::malformed(bad, dubins()), "");
+}
+
 TEST(RosSimSeam, EpisodeStartsOfAnotherEnvironmentAreRefusedWithAMessage) {
   gcp_msgs::State s;
   s.observation = {0.25f, 1.75f, 1.f, 0.f};

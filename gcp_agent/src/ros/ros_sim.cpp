@@ -3,6 +3,7 @@
 #include <gcp_msgs/Action.h>
 
 #include <chrono>
+#include <cmath>
 #include <stdexcept>
 
 #include "msg_util.h"
@@ -67,6 +68,21 @@ core::StepResult toStepResult(const gcp_msgs::State& s, const core::Env& rules) 
   return r;
 }
 
+std::string malformed(const gcp_msgs::State& s, const core::Env& rules) {
+  const auto size = [](const std::vector<float>& v) { return std::to_string(v.size()); };
+  if (static_cast<int>(s.observation.size()) != rules.obsDim())
+    return "its observation has " + size(s.observation) + " values, " + rules.name() + " has " + std::to_string(rules.obsDim());
+  if (static_cast<int>(s.achieved_goal.size()) != rules.goalDim())
+    return "its achieved goal has " + size(s.achieved_goal) + " values, " + rules.name() + " has " + std::to_string(rules.goalDim());
+  if (s.step > 0 && (s.achieved_path.empty() || s.achieved_path.size() % rules.goalDim() != 0))
+    return "its achieved path has " + size(s.achieved_path) + " values, not whole goals";
+  for (const auto* v : {&s.observation, &s.achieved_goal, &s.achieved_path, &s.env_goal})
+    for (float x : *v)
+      if (!std::isfinite(x)) return "it holds a NaN or infinite value";
+  if (!std::isfinite(s.reward)) return "its reward is not finite";
+  return "";
+}
+
 core::EpisodeStart toEpisodeStart(const gcp_msgs::State& s, const core::Env& rules) {
   if (static_cast<int>(s.observation.size()) != rules.obsDim() || static_cast<int>(s.achieved_goal.size()) != rules.goalDim())
     throw core::UsageError("sim_node's states have " + std::to_string(s.observation.size()) + "-D observations and " +
@@ -94,6 +110,11 @@ core::EpisodeStart RosSim::start(gcp_msgs::Reset::Request req, gcp_msgs::Reset::
 }
 
 void RosSim::onState(const gcp_msgs::State& s) {
+  const std::string why = malformed(s, rules_);
+  if (!why.empty()) {
+    ROS_WARN_THROTTLE(10, "agent_node: dropped a state for episode %u step %u: %s (a stray publisher on state?)", s.episode, s.step, why.c_str());
+    return;
+  }
   std::lock_guard<std::mutex> l(m_);
   states_.push_back(s);
   cv_.notify_all();

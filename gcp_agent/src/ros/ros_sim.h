@@ -17,6 +17,9 @@ namespace gcp::agent {
 /// A sim_node state as the core's step result (the seam the adapters' unit tests use without a master); throws
 /// std::runtime_error when its achieved path is not a whole number of goals of `rules`.
 core::StepResult toStepResult(const gcp_msgs::State& s, const core::Env& rules);
+/// What makes a state unusable for `rules` (sizes, NaN or infinite values), or "" when it is well formed; RosSim drops
+/// such states (a stray publisher on `state`) with a warning instead of letting them end the run.
+std::string malformed(const gcp_msgs::State& s, const core::Env& rules);
 /// The first state of an episode; throws core::UsageError when its sizes are not those of `rules` (sim_node runs
 /// another environment).
 core::EpisodeStart toEpisodeStart(const gcp_msgs::State& s, const core::Env& rules);
