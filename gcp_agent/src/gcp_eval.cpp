@@ -9,6 +9,7 @@
 #include "gcp_core/env/registry.h"
 #include "gcp_core/train/evaluator.h"
 #include "gcp_core/train/run_folder.h"
+#include "gcp_core/train/run_logs.h"
 #include "gcp_core/util/allocator.h"
 #include "gcp_core/util/run_rngs.h"
 
@@ -21,7 +22,11 @@ std::string vec(const Eigen::Ref<const core::Vector>& v) {
   return s.str();
 }
 
-/// trajectories.csv (every step: observation, conditioning goals, action, min Q) and one line per case on stdout.
+/// Cases printed one line each; the rest are only in results.csv.
+constexpr std::size_t kCaseLines = 100;
+
+/// trajectories.csv (every step: observation, conditioning goals, action, min Q) and one line per case on stdout
+/// (the first kCaseLines).
 void writeTrajectories(const std::filesystem::path& path, const core::Env& env, const std::vector<core::EvalCase>& cases, int per_case,
                        const std::vector<core::EpisodeOutcome>& outcomes) {
   std::ofstream traj(path);
@@ -36,6 +41,9 @@ void writeTrajectories(const std::filesystem::path& path, const core::Env& env, 
       traj << ci << "," << ep << "," << k << "," << vec(c.head(od)) << "," << vec(c.segment(od, gd)) << "," << vec(c.segment(od + gd, gd))
            << "," << vec(c.segment(od + 2 * gd, ad)) << "," << c[od + 2 * gd + ad] << "\n";
     }
+    if (ci == kCaseLines && ep + 1 == per_case)
+      std::cout << "... " << cases.size() - kCaseLines << " more cases: every episode is in results.csv\n";
+    if (ci >= kCaseLines) continue;
     if (per_case == 1)
       std::cout << "case " << ci << ": goal (" << vec(cases[ci].goal) << ") " << (o.success ? "reached" : "missed") << " in " << o.steps
                 << " steps, return " << o.ret << "\n";
@@ -86,8 +94,10 @@ int main(int argc, char** argv) {
     std::vector<core::EpisodeOutcome> outcomes;
     // the stream of the run's own evaluation at this step: on the run's evaluation set, the same figures as eval.csv
     core::Rng rng = core::RunRngs::eval(cfg.seed, step, deterministic);
-    const core::EvalSummary s =
-        core::evaluate(env, *loaded.policy, cases, per_case, rng, deterministic, &outcomes, true);
+    // long case files: a progress line every 10 s on stderr (stdout ends with success_rate)
+    core::ProgressLine line(std::cerr, "gcp_eval", 10.0, static_cast<long>(cases.size()) * per_case, 0, "episode");
+    const core::EvalSummary s = core::evaluate(env, *loaded.policy, cases, per_case, rng, deterministic, &outcomes, true,
+                                               [&](long done, double success) { line.tick(done, success); });
     core::writeResults((out / "results.csv").string(), cases, per_case, outcomes);
     writeTrajectories(out / "trajectories.csv", env, cases, per_case, outcomes);
     std::cout << "checkpoint: " << ckpt << " (step " << step << ")\n";

@@ -75,7 +75,7 @@ EpisodeOutcome runEpisode(Env& env, Policy& policy, const EvalCase& c, Rng& rng,
 }
 
 EvalSummary evaluate(Env& env, Policy& policy, const std::vector<EvalCase>& cases, int episodes_per_case, Rng& rng, bool deterministic,
-                     std::vector<EpisodeOutcome>* outcomes, bool record) {
+                     std::vector<EpisodeOutcome>* outcomes, bool record, const std::function<void(long, double)>& progress) {
   EvalSummary s;
   double ttg = 0;
   int ok = 0;
@@ -89,6 +89,7 @@ EvalSummary evaluate(Env& env, Policy& policy, const std::vector<EvalCase>& case
         ttg += o.time_to_goal;
       }
       if (outcomes != nullptr) outcomes->push_back(std::move(o));
+      if (progress) progress(s.episodes, static_cast<double>(ok) / s.episodes);
     }
   if (s.episodes > 0) {
     s.success_rate = static_cast<double>(ok) / s.episodes;

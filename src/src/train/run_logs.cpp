@@ -176,8 +176,9 @@ void TransitionsCsv::write(long step, long episode, int t, const Vector& obs, co
      << "\n";
 }
 
-ProgressLine::ProgressLine(std::ostream& log, std::string prefix, double period, long steps, long first)
-    : log_(log), prefix_(std::move(prefix)), period_(period), steps_(steps), first_(first), start_(std::chrono::steady_clock::now()), last_(start_) {}
+ProgressLine::ProgressLine(std::ostream& log, std::string prefix, double period, long steps, long first, std::string unit)
+    : log_(log), prefix_(std::move(prefix)), unit_(std::move(unit)), period_(period), steps_(steps), first_(first),
+      start_(std::chrono::steady_clock::now()), last_(start_) {}
 
 double ProgressLine::elapsed() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count(); }
 
@@ -186,8 +187,8 @@ void ProgressLine::tick(long step, double success) {
   if (std::chrono::duration<double>(now - last_).count() < period_ && step != steps_) return;
   last_ = now;
   const double rate = this->rate(step);
-  log_ << "[" << prefix_ << "] step " << step << "/" << steps_ << " (" << std::fixed << std::setprecision(1) << 100.0 * step / steps_
-       << "%) | " << std::setprecision(0) << rate << " steps/s | ETA " << duration((steps_ - step) / rate) << " | success "
+  log_ << "[" << prefix_ << "] " << unit_ << " " << step << "/" << steps_ << " (" << std::fixed << std::setprecision(1) << 100.0 * step / steps_
+       << "%) | " << std::setprecision(0) << rate << " " << unit_ << "s/s | ETA " << duration((steps_ - step) / rate) << " | success "
        << std::setprecision(2) << success << std::defaultfloat << std::endl;
 }
 

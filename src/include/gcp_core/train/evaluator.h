@@ -1,4 +1,5 @@
 #pragma once
+#include <functional>
 #include <istream>
 #include <string>
 #include <vector>
@@ -35,8 +36,10 @@ EpisodeOutcome runEpisode(StepSource& source, const Env& rules, Policy& policy, 
 EpisodeOutcome runEpisode(Env& env, Policy& policy, const EvalCase& c, Rng& rng, bool deterministic, bool record);
 /// Success rate, mean time to goal (successful episodes; NaN if none) and mean return over cases, each case
 /// run `episodes_per_case` times.
+/// `progress`, when given, hears after each episode how many are done and what share of them succeeded.
 EvalSummary evaluate(Env& env, Policy& policy, const std::vector<EvalCase>& cases, int episodes_per_case, Rng& rng, bool deterministic,
-                     std::vector<EpisodeOutcome>* outcomes = nullptr, bool record = false);
+                     std::vector<EpisodeOutcome>* outcomes = nullptr, bool record = false,
+                     const std::function<void(long done, double success)>& progress = nullptr);
 
 /// results.csv of an evaluation: one row per episode (case, episode, start, goal, success, steps, time_to_goal,
 /// return, goal_switches), `outcomes` ordered case by case as evaluate() returns them. gcp_eval and agent_node's

@@ -92,7 +92,8 @@ class TransitionsCsv {
 class ProgressLine {
  public:
   /// `first`: the step the run starts (or resumes) at, so that rates count only this process's steps.
-  ProgressLine(std::ostream& log, std::string prefix, double period, long steps, long first = 0);
+  /// `unit`: what is counted ("step", or "episode" for gcp_eval's long case files).
+  ProgressLine(std::ostream& log, std::string prefix, double period, long steps, long first = 0, std::string unit = "step");
   void tick(long step, double success);
   /// Seconds since construction.
   double elapsed() const;
@@ -101,7 +102,7 @@ class ProgressLine {
 
  private:
   std::ostream& log_;
-  std::string prefix_;
+  std::string prefix_, unit_;
   double period_;
   long steps_, first_;
   std::chrono::steady_clock::time_point start_, last_;
