@@ -3,7 +3,8 @@
 //   ~mode (string, lockstep)        lockstep: each valid action is answered by exactly one state;
 //                                   realtime: steps at ~rate Hz holding the last action
 //   ~rate (double, 10)              steps per second in realtime mode
-//   ~seed (int, 0)                  seed of the training start/goal draws (the trainer's env stream)
+//   ~seed (int, 0)                  seed of the training draws of resets without draw_state (agent_node hands its
+//                                   own stream with each reset, so this serves other clients only)
 //   ~dt (double)                    simulated seconds per step, published on /clock (default: the environment's)
 //   ~frame_id (string, world)       fixed frame; the agent frame is "agent"
 // Topics: state (gcp_msgs/State, out), action (gcp_msgs/Action, in), /clock, tf world -> agent,
