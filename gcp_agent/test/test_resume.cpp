@@ -28,12 +28,7 @@ using gcp::test::Result;
 using gcp::test::run;
 
 /// train.csv without its last column (steps_per_s, wall clock).
-std::string withoutWallClock(const fs::path& p) {
-  std::istringstream in(gcp::core::readFile(p));
-  std::string out;
-  for (std::string line; std::getline(in, line);) out += line.substr(0, line.rfind(',')) + "\n";
-  return out;
-}
+std::string withoutWallClock(const fs::path& p) { return gcp::core::withoutLastColumn(gcp::core::readFile(p)); }
 
 /// A short Dubins run with a small network: 12000 steps, an evaluation (and so a resume state) every 500.
 const std::vector<std::string> kArgs = {"--agent", "gcp2", "--seed", "3", "--steps", "12000", "--random-steps", "300", "--eval-every", "500",

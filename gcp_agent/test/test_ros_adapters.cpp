@@ -22,6 +22,7 @@ TEST(RosSimSeam, StatesBecomeStepResultsWithEveryFlag) {
   gcp_msgs::State s;
   s.step = 4;
   s.observation = {1.f, 1.75f, 1.f, 0.f};
+  s.achieved_goal = {1.f, 1.75f};
   s.achieved_path = {0.9f, 1.75f, 1.f, 1.75f};  // two sub-steps of 2-D goals
   s.terminal = false;
   s.truncated = true;

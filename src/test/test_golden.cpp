@@ -32,12 +32,6 @@ std::string fnv1a(const std::string& bytes) {
   return o.str();
 }
 
-std::string withoutLastColumn(const std::string& csv) {
-  std::stringstream in(csv), out;
-  for (std::string line; std::getline(in, line);) out << line.substr(0, line.rfind(',')) << "\n";
-  return out.str();
-}
-
 /// The vector instruction sets the kernels were compiled for: what the hashes depend on.
 std::string isa() {
   std::string s;

@@ -48,11 +48,7 @@ TEST(Training, SameSeedGivesByteIdenticalEvalCsv) {
     EXPECT_EQ(gcp::core::readFile(a / "config.yaml"), gcp::core::readFile(b / "config.yaml"));
     EXPECT_EQ(gcp::core::readFile(a / "checkpoint.bin"), gcp::core::readFile(b / "checkpoint.bin"));
     // train.csv agrees except for the wall-clock column
-    auto strip = [](std::string s) {
-      std::stringstream in(s), out;
-      for (std::string line; std::getline(in, line);) out << line.substr(0, line.rfind(',')) << "\n";
-      return out.str();
-    };
+    const auto strip = gcp::core::withoutLastColumn;
     EXPECT_EQ(strip(gcp::core::readFile(a / "train.csv")), strip(gcp::core::readFile(b / "train.csv")));
     EXPECT_NE(strip(gcp::core::readFile(a / "train.csv")), strip(gcp::core::readFile(c / "train.csv")));  // the seed matters
     for (const auto& d : {a, b, c}) fs::remove_all(d);

@@ -17,16 +17,6 @@
 
 namespace fs = std::filesystem;
 
-namespace {
-/// train.csv without its last column (steps_per_s, the wall clock's).
-std::string withoutRate(const fs::path& p) {
-  std::istringstream in(gcp::core::readFile(p));
-  std::string line, out;
-  while (std::getline(in, line)) out += line.substr(0, line.rfind(',')) + "\n";
-  return out;
-}
-}  // namespace
-
 TEST(ResumeRos, AKilledAgentResumesIntoTheUninterruptedRun) {
   ros::NodeHandle nh;
   gcp::test::GraphWatch watch(nh);
@@ -58,5 +48,6 @@ TEST(ResumeRos, AKilledAgentResumesIntoTheUninterruptedRun) {
     EXPECT_FALSE(a.empty()) << out << "/" << f;
     EXPECT_TRUE(a == b) << f << " differs between the resumed ROS run " << out << " and gcp_train's " << ref;
   }
-  EXPECT_EQ(withoutRate(fs::path(out) / "train.csv"), withoutRate(ref / "train.csv"));
+  EXPECT_EQ(gcp::core::withoutLastColumn(gcp::core::readFile(fs::path(out) / "train.csv")),
+            gcp::core::withoutLastColumn(gcp::core::readFile(ref / "train.csv")));
 }

@@ -54,12 +54,12 @@ void RosSim::begin(const core::Vector& action) {
 }
 
 core::StepResult toStepResult(const gcp_msgs::State& s, const core::Env& rules) {
+  const std::string why = malformed(s, rules);  // RosSim drops such states; this guards the other callers
+  if (!why.empty()) throw std::runtime_error("state " + std::to_string(s.step) + " is malformed: " + why);
+  if (s.achieved_path.empty()) throw std::runtime_error("state " + std::to_string(s.step) + " has no achieved path: a reset state, not a step's");
   core::StepResult r;
   r.obs = vec(s.observation);
   const Eigen::Index gd = rules.goalDim();
-  if (s.achieved_path.empty() || s.achieved_path.size() % gd != 0)
-    throw std::runtime_error("state " + std::to_string(s.step) + " has an achieved path of " + std::to_string(s.achieved_path.size()) +
-                             " values; expected a multiple of the goal size " + std::to_string(gd));
   r.achieved_path = Eigen::Map<const core::Matrix>(s.achieved_path.data(), gd, static_cast<Eigen::Index>(s.achieved_path.size()) / gd);
   r.terminal = s.terminal;
   r.truncated = s.truncated;

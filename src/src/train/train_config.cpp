@@ -86,8 +86,7 @@ std::string text(T v) {
 template <typename T>
 std::function<std::string(const T&)> within(const std::string& key, T lo, T hi, const std::string& hint, bool open_lo = false) {
   return [=](const T& v) {
-    const bool ok = (open_lo ? v > lo : v >= lo) && v <= hi;  // false for NaN
-    if (ok) return std::string();
+    if (inRange(static_cast<double>(v), static_cast<double>(lo), static_cast<double>(hi), open_lo)) return std::string();
     return key + " must be in " + (open_lo ? "(" : "[") + text(lo) + ", " + text(hi) + "], got " + text(v) + ": " + hint;
   };
 }

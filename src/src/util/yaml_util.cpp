@@ -43,7 +43,7 @@ std::string keyOf(const YAML::Node& key, const std::string& where) {
 
 double numberIn(const YAML::Node& node, const std::string& what, double lo, double hi, bool open_lo) {
   const double v = as<double>(node, what);
-  if ((open_lo ? v > lo : v >= lo) && v <= hi) return v;  // false for NaN
+  if (inRange(v, lo, hi, open_lo)) return v;
   std::ostringstream s;
   s << what << " must be a number in " << (open_lo ? "(" : "[") << lo << ", " << hi << "], got " << node.Scalar();
   throw UsageError(s.str());

@@ -15,4 +15,12 @@ inline std::string readFile(const std::filesystem::path& path) {
   return s.str();
 }
 
+/// A CSV without its last column: train.csv less steps_per_s, the wall clock's, which no two runs share.
+inline std::string withoutLastColumn(const std::string& csv) {
+  std::istringstream in(csv);
+  std::string out;
+  for (std::string line; std::getline(in, line);) out += line.substr(0, line.rfind(',')) + "\n";
+  return out;
+}
+
 }  // namespace gcp::core

@@ -36,6 +36,8 @@ T as(const YAML::Node& node, const std::string& what) {
 /// The key of a map entry as text; throws UsageError naming `where` when it is not a plain scalar (a YAML complex
 /// key such as `? [a, b]`, or a map used as a key).
 std::string keyOf(const YAML::Node& key, const std::string& where);
+/// lo <= v <= hi (lo < v when open_lo); false for NaN, so that every range check also refuses it.
+inline bool inRange(double v, double lo, double hi, bool open_lo = false) { return (open_lo ? v > lo : v >= lo) && v <= hi; }
 /// A finite number from lo to hi (lo excluded when open_lo); NaN, infinities and values out of range are refused
 /// with the key, the range and the value given.
 double numberIn(const YAML::Node& node, const std::string& what, double lo, double hi, bool open_lo = false);
