@@ -105,6 +105,13 @@ TEST(TrainConfig, ReplaySamplingAndGoalOffsetsRoundTripAndOldRunFoldersKeepWhatT
   EXPECT_FALSE(legacy.her.absorbing_terminal);
   EXPECT_NE(messageOf([] { TrainConfig::resolve("dubins_hallway", "gcp2", YAML::Load("{her: {sampling: steps}}")); }).find("her.sampling must be"),
             std::string::npos);
+  // with a stuck step's repeats left out, its target must end there: refused alone, kept with absorbing_terminal
+  EXPECT_NE(messageOf([] { TrainConfig::resolve("dubins_hallway", "gcp2", YAML::Load("{absorbing_once: true}")); })
+                .find("absorbing_once needs absorbing_terminal: true"),
+            std::string::npos);
+  const TrainConfig once = TrainConfig::resolve("dubins_hallway", "gcp2", YAML::Load("{absorbing_once: true, absorbing_terminal: true}"));
+  EXPECT_TRUE(TrainConfig::fromYaml(YAML::Load(YAML::Dump(once.toYaml()))).her.absorbing_once);
+  EXPECT_FALSE(legacy.her.absorbing_once);
 }
 
 TEST(Registry, TablesBuildEveryShippedEnvironmentAndTheLaunchDocsNameEveryPlanner) {

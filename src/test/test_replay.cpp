@@ -35,11 +35,11 @@ struct Fixture : test::DubinsFixture {
   /// A straight drive down the hallway from cell (1.5, 3.5) towards the far end, acting as `agent`.
   Episode drive(const char* agent, int steps) { return driveFrom(pose(1.5f, 3.5f, 0.f), at(10.5f, 3.5f), agent, steps); }
   /// A straight drive from `start` (x y theta) with `goal` as the environment's goal.
-  Episode driveFrom(const Vector& start, const Vector& goal, const char* agent, int steps) {
+  Episode driveFrom(const Vector& start, const Vector& goal, const char* agent, int steps, bool absorbing_once = false) {
     env.resetTo(start, goal);
     GoalTracker t(counting, AgentSpec::parse(agent));
     t.reset(env.achievedGoal(), env.envGoal());
-    EpisodeWriter w;
+    EpisodeWriter w(absorbing_once);
     w.begin(env.observation(), env.achievedGoal(), env.envGoal());
     for (int i = 0; i < steps; ++i) {
       const Vector bg = t.storedBg(), fg = AgentSpec::parse(agent).twoGoals() ? t.fg() : bg;
@@ -284,6 +284,22 @@ TEST(TwoGoalHer, AbsorbingStatesEndTheTargetOnlyWhenAsked) {
     // relabelled goals at the stuck position are reached there; the environment's goal is not
     if (on) EXPECT_GT(ended, 50); else EXPECT_EQ(ended, 0);
   }
+}
+
+TEST(TwoGoalHer, AbsorbingOnceStoresTheCrashAndNotItsRepeats) {
+  Fixture f;
+  const Episode all = f.driveFrom(f.pose(9.5f, 3.5f, 0.f), f.at(3.5f, 5.2f), "gcp2", 20);
+  const Episode once = f.driveFrom(f.pose(9.5f, 3.5f, 0.f), f.at(3.5f, 5.2f), "gcp2", 20, true);
+  int first = 0;
+  while (!all.absorbingAfter(first)) ++first;
+  ASSERT_LT(first, 10);  // the car is stuck well before step 20
+  ASSERT_EQ(once.length(), first + 1);  // the steps up to the crash, the crash itself, nothing after
+  EXPECT_TRUE(once.absorbingAfter(first));
+  for (int t = 0; t < first; ++t) EXPECT_FALSE(once.absorbingAfter(t)) << t;
+  EXPECT_EQ(once.obs, all.obs.leftCols(first + 2));
+  EXPECT_EQ(once.actions, all.actions.leftCols(first + 1));
+  // a drive that never sticks is stored whole
+  EXPECT_EQ(f.driveFrom(f.pose(1.5f, 3.5f, 0.f), f.at(10.5f, 3.5f), "gcp2", 10, true).length(), 10);
 }
 
 TEST(TwoGoalHer, ClipFinalCapsTheTargetWhereBgIsFgAndClipAllEverywhere) {

@@ -30,7 +30,8 @@ void EpisodeWriter::begin(const Vector& obs, const Vector& ag, const Vector& env
   terminal_ = false;
 }
 
-void EpisodeWriter::add(const Vector& action, const Vector& bg, const Vector& fg, const StepResult& step, const Vector& next_ag) {
+bool EpisodeWriter::add(const Vector& action, const Vector& bg, const Vector& fg, const StepResult& step, const Vector& next_ag) {
+  if (absorbing_once_ && !absorbing_.empty() && absorbing_.back() != 0) return false;
   actions_.push_back(action);
   bg_.push_back(bg);
   fg_.push_back(fg);
@@ -39,6 +40,7 @@ void EpisodeWriter::add(const Vector& action, const Vector& bg, const Vector& fg
   obs_.push_back(step.obs);
   ag_.push_back(next_ag);
   terminal_ = step.terminal;
+  return true;
 }
 
 Episode EpisodeWriter::finish() {

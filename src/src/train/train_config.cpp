@@ -125,6 +125,9 @@ TrainConfig parse(const YAML::Node& n) {
     if (const auto v = at(n, p.key)) p.read(c, *v);
   }
   c.her.gamma = c.sac.gamma;  // n-step sums discount with SAC's gamma
+  if (c.her.absorbing_once && !c.her.absorbing_terminal)
+    throw UsageError("absorbing_once needs absorbing_terminal: true (with the repeats of a stuck step not stored, its target "
+                     "must not bootstrap from the stuck state); set both or neither");
   if (!(c.sac.log_std_min < c.sac.log_std_max))
     throw UsageError("sac.log_std_min (" + text(c.sac.log_std_min) + ") must be below sac.log_std_max (" + text(c.sac.log_std_max) + ")");
   return c;
@@ -198,6 +201,8 @@ std::vector<TrainParam> targetParams() {
                           [](C& c) -> bool& { return c.goal_deltas; }));
   t.push_back(field<bool>("absorbing_terminal", "end the TD target at absorbing states, a stuck Dubins car (ours)",
                           [](C& c) -> bool& { return c.her.absorbing_terminal; }));
+  t.push_back(field<bool>("absorbing_once", "store an absorbing step once, not its repeats until the episode ends (ours; needs absorbing_terminal)",
+                          [](C& c) -> bool& { return c.her.absorbing_once; }));
   t.push_back(field<int>("n_step", "steps per TD target (1: the paper's one-step targets)", [](C& c) -> int& { return c.her.n_step; },
                          [](const int& n) {
                            return n >= 1 && n <= 1000 ? std::string()
@@ -318,6 +323,7 @@ TrainConfig TrainConfig::fromYaml(const YAML::Node& node) {
   // run folders written before these keys existed used what they now select explicitly
   if (!copy["goal_deltas"]) copy["goal_deltas"] = true;
   if (!copy["absorbing_terminal"]) copy["absorbing_terminal"] = false;
+  if (!copy["absorbing_once"]) copy["absorbing_once"] = false;
   if (!copy["n_step"]) copy["n_step"] = 1;
   if (!copy["her"]["sampling"]) copy["her"]["sampling"] = "transitions";
   if (!copy["her"]["clip_all"]) copy["her"]["clip_all"] = false;

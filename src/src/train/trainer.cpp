@@ -68,7 +68,7 @@ void Trainer::run(const std::string& out, std::ostream& log, const RunOptions& o
     snapshot_due = true;
   };
   if (r == nullptr) evaluateAt(0);
-  EpisodeWriter writer;
+  EpisodeWriter writer(config_.her.absorbing_once);
   for (long step = progress.step; step < config_.steps; ++step) {
     if (!std::exchange(in_episode, true)) startEpisode(tally, driver, writer, logs.train);
     const auto [bg, fg] = driver.conditioning();
@@ -83,8 +83,8 @@ void Trainer::run(const std::string& out, std::ostream& log, const RunOptions& o
       continue;
     }
     const StepResult& res = driver.last();
-    logs.transitions.write(step, tally.episode, writer.length(), obs, ag, bg, fg, action, res, driver.achievedGoal());
-    writer.add(action, bg, fg, res, driver.achievedGoal());
+    if (writer.add(action, bg, fg, res, driver.achievedGoal()))
+      logs.transitions.write(step, tally.episode, writer.length() - 1, obs, ag, bg, fg, action, res, driver.achievedGoal());
     tally.add(res, *env_);
     progress.goal_switches += driver.switched() ? 1 : 0;
     if (driver.ended()) finishEpisode(tally, driver, writer, logs.train, progress);
@@ -205,7 +205,7 @@ void Trainer::finishEpisode(const EpisodeTally& tally, const EpisodeDriver& driv
     noteRefusal("a replan while acting (the episode ends there)", driver.refusal());
     csv.refusal();
   }
-  csv.episode(tally.ret, tally.success, writer.length(), driver.tracker().switches());
+  csv.episode(tally.ret, tally.success, tally.steps, driver.tracker().switches());
   buffer_->add(writer.finish());
 }
 
@@ -245,11 +245,13 @@ void EpisodeTally::start(EpisodeDriver& driver, EpisodeWriter& writer, Rng& draw
   writer.begin(driver.obs(), driver.achievedGoal(), driver.envGoal());
   ret = 0;
   success = false;
+  steps = 0;
   ++episode;
 }
 
 void EpisodeTally::add(const StepResult& r, const Env& rules) {
   ret += r.reward;
+  ++steps;
   success = success || (r.terminal && !rules.failed(r.obs));
 }
 

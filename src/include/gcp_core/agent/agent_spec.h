@@ -28,6 +28,11 @@ struct HerConfig {
   /// through Q(s) <- gamma Q(s) and pulled up by the free states next to it. Not in the paper, whose Dubins
   /// Hallway is terminal only at the goal (the environment's episode still is). Config key `absorbing_terminal`.
   bool absorbing_terminal = false;
+  /// Store an absorbing step once: the steps after it repeat it (a stuck car stays where it is until its episode
+  /// ends) and are not stored, so a crash weighs one transition in the replay and in HER's future goals instead of
+  /// the thirty-odd its episode repeats it. Needs absorbing_terminal (nothing stored bootstraps from the stuck
+  /// state then). The environment's episode is unchanged. Ours, not in the paper. Config key `absorbing_once`.
+  bool absorbing_once = false;
   /// Returns over up to n_step stored steps (1: the paper's one-step targets): the rewards r_t .. r_{t+m-1} of the
   /// relabelled goals, with eq. 5's goal switches inside the window, discounted, then gamma^m V(s_{t+m}). The
   /// window stops at a learning terminal and at the episode's end. The steps were taken by an older policy

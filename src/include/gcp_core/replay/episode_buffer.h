@@ -32,8 +32,11 @@ struct Episode {
 /// Builds an episode step by step.
 class EpisodeWriter {
  public:
+  /// absorbing_once: steps after an absorbing one are not stored (HerConfig::absorbing_once).
+  explicit EpisodeWriter(bool absorbing_once = false) : absorbing_once_(absorbing_once) {}
   void begin(const Vector& obs, const Vector& ag, const Vector& env_goal);
-  void add(const Vector& action, const Vector& bg, const Vector& fg, const StepResult& step, const Vector& next_ag);
+  /// Store the step; false where it repeats an absorbing step and is left out (absorbing_once).
+  bool add(const Vector& action, const Vector& bg, const Vector& fg, const StepResult& step, const Vector& next_ag);
   Episode finish();
   int length() const { return static_cast<int>(actions_.size()); }
 
@@ -43,6 +46,7 @@ class EpisodeWriter {
   std::vector<unsigned char> absorbing_;
   Vector env_goal_;
   bool terminal_ = false;
+  bool absorbing_once_ = false;
 };
 
 /// What a sampled batch holds besides the network inputs, for tests and logs.

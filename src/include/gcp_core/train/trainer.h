@@ -27,6 +27,7 @@ struct EpisodeTally {
   long episode = 0;
   double ret = 0;
   bool success = false;
+  int steps = 0;  ///< the environment's steps so far (the stored ones can be fewer: absorbing_once)
   /// Start the next training episode, its start and goal drawn with `draw`.
   void start(EpisodeDriver& driver, EpisodeWriter& writer, Rng& draw);
   void add(const StepResult& r, const Env& rules);
