@@ -99,18 +99,24 @@ TEST(TrainConfig, ReplaySamplingAndGoalOffsetsRoundTripAndOldRunFoldersKeepWhatT
   old["her"].remove("sampling");
   old.remove("goal_deltas");
   old.remove("absorbing_terminal");
+  old.remove("absorbing_once");
   const TrainConfig legacy = TrainConfig::fromYaml(old);
   EXPECT_FALSE(legacy.her.episode_first);
   EXPECT_TRUE(legacy.goal_deltas);
   EXPECT_FALSE(legacy.her.absorbing_terminal);
   EXPECT_NE(messageOf([] { TrainConfig::resolve("dubins_hallway", "gcp2", YAML::Load("{her: {sampling: steps}}")); }).find("her.sampling must be"),
             std::string::npos);
-  // with a stuck step's repeats left out, its target must end there: refused alone, kept with absorbing_terminal
-  EXPECT_NE(messageOf([] { TrainConfig::resolve("dubins_hallway", "gcp2", YAML::Load("{absorbing_once: true}")); })
+  // Dubins stores a stuck step once and ends its target (issue 10); with the repeats left out the target must end
+  // there, so turning absorbing_terminal off alone is refused, both off is the paper's targets
+  const TrainConfig dubins = TrainConfig::resolve("dubins_hallway", "gcp2", YAML::Node());
+  EXPECT_TRUE(dubins.her.absorbing_once);
+  EXPECT_TRUE(dubins.her.absorbing_terminal);
+  EXPECT_TRUE(TrainConfig::fromYaml(YAML::Load(YAML::Dump(dubins.toYaml()))).her.absorbing_once);
+  EXPECT_NE(messageOf([] { TrainConfig::resolve("dubins_hallway", "gcp2", YAML::Load("{absorbing_terminal: false}")); })
                 .find("absorbing_once needs absorbing_terminal: true"),
             std::string::npos);
-  const TrainConfig once = TrainConfig::resolve("dubins_hallway", "gcp2", YAML::Load("{absorbing_once: true, absorbing_terminal: true}"));
-  EXPECT_TRUE(TrainConfig::fromYaml(YAML::Load(YAML::Dump(once.toYaml()))).her.absorbing_once);
+  EXPECT_FALSE(TrainConfig::resolve("dubins_hallway", "gcp2", YAML::Load("{absorbing_terminal: false, absorbing_once: false}")).her.absorbing_once);
+  EXPECT_FALSE(TrainConfig::resolve("snake_maze5", "gcp2", YAML::Node()).her.absorbing_once);
   EXPECT_FALSE(legacy.her.absorbing_once);
 }
 

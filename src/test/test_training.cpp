@@ -140,7 +140,10 @@ TEST(Training, ExternalStepSourceGivesTheSameRunAndTransitions) {
   Trainer(cfg).run(b.string(), log, opt);
 
   const std::string ta = gcp::core::readFile(a / "transitions.csv");
-  EXPECT_EQ(std::count(ta.begin(), ta.end(), '\n'), 1 + 1500);  // header + one row per step
+  // header + one row per stored step: all 1500 but the repeats of a stuck car's step (absorbing_once, Dubins' default)
+  const auto rows = std::count(ta.begin(), ta.end(), '\n') - 1;
+  EXPECT_LT(rows, 1500);
+  EXPECT_GT(rows, 300);
   EXPECT_EQ(ta, gcp::core::readFile(b / "transitions.csv"));
   EXPECT_EQ(gcp::core::readFile(a / "eval.csv"), gcp::core::readFile(b / "eval.csv"));
   EXPECT_EQ(gcp::core::readFile(a / "checkpoint.bin"), gcp::core::readFile(b / "checkpoint.bin"));  // the learner ends in the same state

@@ -66,3 +66,10 @@ train:
   random_steps: 5000
   eval_every: 5000
   eval_episodes: 10
+  # Ours, not the paper's (issue 10; docs/results/issue10_probes.md, section 7): a car stuck on a wall is an
+  # absorbing state. Its TD target ends there, and its step is stored once, not the thirty-odd times its episode
+  # (which runs on unchanged) repeats it. With the paper's bootstrapped targets the critic values crashing junction
+  # starts at about 0.6 and the stuck car at 0.74 to 0.90 (their value is 0), and seeds 1 and 2 end at 0.84 and 0.80.
+  # src/config/ablations/paper_targets.yaml restores the paper's targets.
+  absorbing_terminal: true
+  absorbing_once: true

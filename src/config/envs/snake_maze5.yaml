@@ -81,7 +81,8 @@ train:
   eval_episodes: 10
   # Ours, not the paper's (issue 10; docs/results/snake_maze5.md): five-step TD targets, and the target clipped to 1
   # where bg = fg. With the paper's one-step targets, GCP-2 reaches 1.0 and then stalls at rest beside the final
-  # goal, valuing that state above any return two goals can pay; these two together held 1.0 on all ten seeds.
+  # goal, valuing that state above any return two goals can pay; with these two every one of ten seeds reached 1.0
+  # by 15k and nine ended at 1.0 (seed 9 at 0).
   # src/config/ablations/paper_targets.yaml restores the paper's targets.
   n_step: 5
   her:
