@@ -93,7 +93,10 @@ TEST(Train, TheRosRunIsGcpTrainsRunAndItsBagHoldsEverySwitch) {
     EXPECT_TRUE(a == b) << f << " differs between the ROS run " << out << " and gcp_train's " << ref;
   }
   const std::string tr = gcp::core::readFile(out / "transitions.csv");
-  EXPECT_EQ(std::count(tr.begin(), tr.end(), '\n'), steps + 1);
+  // one row per stored step: every step taken but the repeats of a stuck car's step (Dubins' absorbing_once)
+  const long rows = static_cast<long>(std::count(tr.begin(), tr.end(), '\n')) - 1;
+  EXPECT_LT(rows, steps);
+  EXPECT_GT(rows, steps / 10);
 
   // the recorder closes its bag on shutdown
   ASSERT_TRUE(shutdownNode("/record")) << "could not reach the rosbag recorder";
