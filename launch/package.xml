@@ -9,6 +9,8 @@
   <exec_depend>gcp_agent</exec_depend>
   <exec_depend>gcp_planner</exec_depend>
   <exec_depend>gcp_sim</exec_depend>
+  <exec_depend>gcp_msgs</exec_depend>
   <exec_depend>rosbag</exec_depend>
+  <exec_depend>rospy</exec_depend>
   <exec_depend>rviz</exec_depend>
 </package>

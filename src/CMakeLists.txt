@@ -10,23 +10,23 @@ find_package(ompl REQUIRED)  # /usr/share/ompl/cmake/omplConfig.cmake: OMPL_INCL
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES gcp_core
+  LIBRARIES ${PROJECT_NAME}
   DEPENDS EIGEN3 YAML_CPP
-  CFG_EXTRAS gcp_core-extras.cmake
+  CFG_EXTRAS ${PROJECT_NAME}-extras.cmake
 )
 
 # every source under src/ (one folder per subsystem, mirroring include/gcp_core/): a new environment or planner
 # is its .h/.cpp pair and a row of env/registry.cpp's tables, with no list here to edit
 file(GLOB_RECURSE GCP_CORE_SOURCES CONFIGURE_DEPENDS src/*.cpp)
-add_library(gcp_core ${GCP_CORE_SOURCES})
-target_include_directories(gcp_core PUBLIC include)
-target_include_directories(gcp_core SYSTEM PUBLIC ${OMPL_INCLUDE_DIRS})
-target_compile_features(gcp_core PUBLIC cxx_std_17)
-target_compile_definitions(gcp_core PRIVATE GCP_CORE_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/config")
-target_link_libraries(gcp_core PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX yaml-cpp mujoco::mujoco ${OMPL_LIBRARIES})
+add_library(${PROJECT_NAME} ${GCP_CORE_SOURCES})
+target_include_directories(${PROJECT_NAME} PUBLIC include)
+target_include_directories(${PROJECT_NAME} SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})  # no public header includes OMPL
+target_compile_features(${PROJECT_NAME} PUBLIC cxx_std_17)
+target_compile_definitions(${PROJECT_NAME} PRIVATE GCP_CORE_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/config")
+target_link_libraries(${PROJECT_NAME} PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX yaml-cpp mujoco::mujoco ${OMPL_LIBRARIES})
 
 if(CATKIN_ENABLE_TESTING)
-  catkin_add_gtest(gcp_core_tests
+  catkin_add_gtest(${PROJECT_NAME}_tests
     test/test_mlp.cpp
     test/test_sac.cpp
     test/test_dubins.cpp
@@ -45,11 +45,11 @@ if(CATKIN_ENABLE_TESTING)
     test/test_fuzz_regressions.cpp
     fuzz/entries.cpp
   )
-  target_link_libraries(gcp_core_tests gcp_core gtest_main)
-  target_compile_definitions(gcp_core_tests PRIVATE GCP_TEST_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/test"
+  target_link_libraries(${PROJECT_NAME}_tests ${PROJECT_NAME} gtest_main)
+  target_compile_definitions(${PROJECT_NAME}_tests PRIVATE GCP_TEST_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/test"
                              GCP_FUZZ_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fuzz")
 endif()
 
-install(TARGETS gcp_core ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION} LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+install(TARGETS ${PROJECT_NAME} ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION} LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
 install(DIRECTORY include/ DESTINATION ${CATKIN_GLOBAL_INCLUDE_DESTINATION})
 install(DIRECTORY config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})

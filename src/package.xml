@@ -8,5 +8,9 @@
   <buildtool_depend>catkin</buildtool_depend>
   <depend>eigen</depend>
   <depend>yaml-cpp</depend>
+  <depend>ompl</depend>
+  <!-- MuJoCo 2.2 (Debian libmujoco-dev); its sample models (libmujoco-samples) hold the humanoid of gc_humanoid_walk -->
+  <depend>mujoco</depend>
+  <exec_depend>libmujoco-samples</exec_depend>
   <test_depend>gtest</test_depend>
 </package>

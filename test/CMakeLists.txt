@@ -1,19 +1,24 @@
 cmake_minimum_required(VERSION 3.16)
 project(gcp_test CXX)
 
-find_package(catkin REQUIRED COMPONENTS gcp_core gcp_msgs roscpp nav_msgs rosbag rosgraph_msgs)
-# gcp_planner and gcp_sim are run by the launch files, not linked
-catkin_package()
+find_package(catkin REQUIRED COMPONENTS gcp_core gcp_msgs nav_msgs rosbag roscpp rosgraph_msgs)
+catkin_package(CATKIN_DEPENDS gcp_core gcp_msgs nav_msgs rosbag roscpp rosgraph_msgs)
+include_directories(${catkin_INCLUDE_DIRS})
 
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
-  # one gtest client per launch file
-  foreach(t planner_service:planner sim_lockstep:sim_lockstep sim_envs:sim_envs execute:execute train:train faults:faults
-          bad_ros_inputs:bad_inputs resume_ros:resume)
-    string(REPLACE ":" ";" parts ${t})
-    list(GET parts 0 client)
-    list(GET parts 1 launch)
-    add_rostest_gtest(${client}_test test/${launch}.test test/test_${client}.cpp test/rostest_main.cpp)
+  # one gtest client per launch file; the launch files run gcp_sim, gcp_planner and gcp_agent's nodes (not linked)
+  add_rostest_gtest(planner_service_test test/planner.test test/test_planner_service.cpp test/rostest_main.cpp)
+  add_rostest_gtest(sim_lockstep_test test/sim_lockstep.test test/test_sim_lockstep.cpp test/rostest_main.cpp)
+  add_rostest_gtest(sim_envs_test test/sim_envs.test test/test_sim_envs.cpp test/rostest_main.cpp)
+  add_rostest_gtest(execute_test test/execute.test test/test_execute.cpp test/rostest_main.cpp)
+  add_rostest_gtest(train_test test/train.test test/test_train.cpp test/rostest_main.cpp)
+  add_rostest_gtest(faults_test test/faults.test test/test_faults.cpp test/rostest_main.cpp)
+  add_rostest_gtest(bad_ros_inputs_test test/bad_inputs.test test/test_bad_ros_inputs.cpp test/rostest_main.cpp)
+  add_rostest_gtest(resume_ros_test test/resume.test test/test_resume_ros.cpp test/rostest_main.cpp)
+  # every published topic read by rostopic echo (a Python client: the standard tools are Python)
+  add_rostest(test/echo_topics.test)
+  foreach(client planner_service sim_lockstep sim_envs execute train faults bad_ros_inputs resume_ros)
     gcp_link(${client}_test)
   endforeach()
   # execute_test compares agent_node's results.csv with gcp_eval's

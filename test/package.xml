@@ -8,13 +8,18 @@
   <buildtool_depend>catkin</buildtool_depend>
   <depend>gcp_core</depend>
   <depend>gcp_msgs</depend>
-  <depend>gcp_planner</depend>
-  <depend>gcp_sim</depend>
-  <depend>gcp_agent</depend>
-  <exec_depend>gcp_launch</exec_depend>
-  <depend>roscpp</depend>
   <depend>nav_msgs</depend>
   <depend>rosbag</depend>
   <depend>rosgraph_msgs</depend>
+  <depend>roscpp</depend>
+  <!-- run by the launch files, not linked; execute_test calls gcp_agent's gcp_eval -->
+  <exec_depend>gcp_agent</exec_depend>
+  <exec_depend>gcp_launch</exec_depend>
+  <exec_depend>gcp_planner</exec_depend>
+  <exec_depend>gcp_sim</exec_depend>
   <test_depend>rostest</test_depend>
+  <!-- echo_topics.py: the standard Python tools read every published topic -->
+  <test_depend>rosgraph</test_depend>
+  <test_depend>rospy</test_depend>
+  <test_depend>rostopic</test_depend>
 </package>

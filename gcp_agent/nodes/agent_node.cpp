@@ -39,9 +39,9 @@
 #include "gcp_core/util/allocator.h"
 #include "gcp_core/util/strict_param.h"
 #include "gcp_core/util/yaml_util.h"
-#include "reporter.h"
-#include "ros_planner.h"
-#include "ros_sim.h"
+#include "ros/reporter.h"
+#include "ros/ros_planner.h"
+#include "ros/ros_sim.h"
 
 namespace gcp::agent {
 

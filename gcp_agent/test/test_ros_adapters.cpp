@@ -5,9 +5,9 @@
 #include <cmath>
 
 #include "gcp_core/env/registry.h"
-#include "reporter.h"
-#include "ros_planner.h"
-#include "ros_sim.h"
+#include "ros/reporter.h"
+#include "ros/ros_planner.h"
+#include "ros/ros_sim.h"
 
 using namespace gcp;
 

@@ -1,5 +1,7 @@
 #include "gcp_core/env/registry.h"
 
+#include <dlfcn.h>
+
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
@@ -18,6 +20,15 @@ namespace fs = std::filesystem;
 
 std::string configDir() {
   if (const char* d = std::getenv("GCP_CONFIG_DIR")) return d;
+  // An installed libgcp_core (PREFIX/lib) reads PREFIX/share/gcp_core/config, wherever PREFIX was moved to; the
+  // devel space has no such folder and reads the source tree's.
+  Dl_info info;
+  if (dladdr(reinterpret_cast<void*>(&configDir), &info) != 0 && info.dli_fname != nullptr) {
+    std::error_code ec;
+    const fs::path lib = fs::weakly_canonical(fs::absolute(info.dli_fname, ec), ec);
+    const fs::path installed = lib.parent_path().parent_path() / "share" / "gcp_core" / "config";
+    if (!ec && fs::is_directory(installed / "envs", ec)) return installed.string();
+  }
   return GCP_CORE_CONFIG_DIR;
 }
 

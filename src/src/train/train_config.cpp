@@ -141,7 +141,7 @@ using C = TrainConfig;
 /// The run's budget and bookkeeping.
 std::vector<TrainParam> runParams() {
   return {
-      field<std::string>("env", "environment name (a YAML under config/envs)", [](C& c) -> std::string& { return c.env; }),
+      field<std::string>("env", "environment name (a YAML in " + configDir() + "/envs)", [](C& c) -> std::string& { return c.env; }),
       field<std::string>("agent", "sac_her | sac_her_seq | gcp_final | gcp<N>, GCP names + _no_bg_her / _no_fg_her",
                          [](C& c) -> std::string& { return c.agent; },
                          [](const std::string& a) {

@@ -11,7 +11,8 @@
 
 namespace gcp::core {
 
-/// Folder of the shipped environment YAML files (GCP_CONFIG_DIR overrides the built-in path).
+/// Folder of the shipped environment YAML files: GCP_CONFIG_DIR if set; else PREFIX/share/gcp_core/config when
+/// libgcp_core is installed in PREFIX/lib (catkin's install space); else the source tree's config/.
 std::string configDir();
 /// Names of the environments found in configDir().
 std::vector<std::string> environmentNames();
