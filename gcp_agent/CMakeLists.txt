@@ -1,8 +1,8 @@
 cmake_minimum_required(VERSION 3.16)
 project(gcp_agent CXX)
 
-find_package(catkin REQUIRED COMPONENTS gcp_core gcp_msgs roscpp)
-catkin_package(CATKIN_DEPENDS gcp_core gcp_msgs roscpp)
+find_package(catkin REQUIRED COMPONENTS gcp_core gcp_msgs roscpp visualization_msgs)
+catkin_package(CATKIN_DEPENDS gcp_core gcp_msgs roscpp visualization_msgs)
 include_directories(${catkin_INCLUDE_DIRS})
 
 # the tools' shared command-line code (installed: gcp_train and the others link it)

@@ -9,4 +9,5 @@
   <depend>gcp_core</depend>
   <depend>gcp_msgs</depend>
   <depend>roscpp</depend>
+  <depend>visualization_msgs</depend>
 </package>

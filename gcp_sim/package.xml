@@ -11,6 +11,7 @@
   <depend>roscpp</depend>
   <depend>rosgraph_msgs</depend>
   <depend>geometry_msgs</depend>
+  <depend>nav_msgs</depend>
   <depend>tf2_ros</depend>
   <depend>visualization_msgs</depend>
 </package>

@@ -19,7 +19,8 @@
   <arg name="planner" default="local" doc="local: the planner of the same YAML inside agent_node (fastest: HER asks one batch per update); service: plans from planner_node"/>
   <arg name="transitions" default="false" doc="also write transitions.csv (every stored step) into the run folder"/>
   <arg name="planner_type" default="yaml" doc="yaml: the environment YAML's planner; or the name of another planner (the list: rosrun gcp_agent gcp_train --help, flag --planner; OMPL settings: the YAML's ompl section)"/>
-  <arg name="record" default="false" doc="write a rosbag of goal_switch, state and action into the run folder"/>
+  <arg name="record" default="false" doc="write a rosbag of record_topics into the run folder (rosbag play --clock BAG shows the run again in rviz)"/>
+  <arg name="record_topics" default="/clock /tf map markers plan plan_markers goal_markers status goal_switch state action" doc="topics the bag records"/>
   <arg name="bag" default="auto" doc="rosbag path when record is true (auto: train.bag in the run folder)"/>
   <arg name="listeners" default="$(eval 1 if arg('record') else 0)" doc="nodes the agent waits for on goal_switch before it starts (the recorder, a test)"/>
   <arg name="rviz" default="false" doc="open rviz with the map, agent frame, plan and goal (Debian package rviz)"/>
@@ -28,13 +29,22 @@
   <arg name="force" default="false" doc="replace the run already in out (without it, or resume, such a folder is refused)"/>
   <arg name="required" default="true" doc="end the launch when the agent finishes (false keeps the graph up, as tests need)"/>
 
+  <arg name="sim_time" default="true" doc="sim_node publishes the simulated time on /clock and every node stamps with it (/use_sim_time); false: wall time, no /clock"/>
+  <arg name="frame_id" default="map" doc="fixed frame of the map, plans and goals (REP 105)"/>
+  <arg name="child_frame_id" default="base_link" doc="the agent's frame (tf frame_id -> child_frame_id)"/>
+  <param name="/use_sim_time" value="$(arg sim_time)"/>
+
   <node pkg="gcp_planner" type="planner_node" name="planner" output="log">
     <param name="env" value="$(arg env)"/>
     <param if="$(eval arg('planner_type') != 'yaml')" name="planner_type" value="$(arg planner_type)"/>
+    <param name="frame_id" value="$(arg frame_id)"/>
   </node>
   <node pkg="gcp_sim" type="sim_node" name="sim" output="log">
     <param name="env" value="$(arg env)"/>
     <param name="mode" value="lockstep"/>
+    <param name="frame_id" value="$(arg frame_id)"/>
+    <param name="child_frame_id" value="$(arg child_frame_id)"/>
+    <param name="publish_clock" value="$(arg sim_time)"/>
     <param name="seed" value="$(arg seed)"/>
   </node>
   <node pkg="gcp_agent" type="agent_node" name="agent" output="screen" required="$(arg required)" respawn="$(arg respawn)" respawn_delay="1">
@@ -56,6 +66,6 @@
     <param name="listeners" value="$(arg listeners)"/>
     <param name="linger" value="$(eval not arg('required'))"/>
   </node>
-  <node if="$(arg record)" pkg="gcp_launch" type="record_bag" name="record" args="$(eval (arg('out') + '/train.bag' if arg('bag') == 'auto' else arg('bag')) + ' goal_switch state action')"/>
+  <node if="$(arg record)" pkg="gcp_launch" type="record_bag" name="record" args="$(eval (arg('out') + '/train.bag' if arg('bag') == 'auto' else arg('bag')) + ' ' + arg('record_topics'))"/>
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(find gcp_launch)/rviz/gcp.rviz"/>
 </launch>

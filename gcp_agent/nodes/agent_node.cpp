@@ -139,7 +139,7 @@ void train(ros::NodeHandle& nh, ros::NodeHandle& pnh, const std::string& planner
   const std::unique_ptr<core::Env> rules = core::makeEnv(cfg.env_config);  // goal reached and failure: the simulator's rules
   const Patience wait = patience(pnh);
   RosSim sim(nh, *rules, wait);
-  Reporter reporter(nh, sim);
+  Reporter reporter(nh, sim, rules->goalRadius());
   connect(planner, sim, reporter, listeners);
   ROS_INFO("agent_node: training %s on %s, seed %lu, %ld steps -> %s (planner: %s)", cfg.agent.c_str(), cfg.env.c_str(),
            static_cast<unsigned long>(cfg.seed), cfg.steps, run.c_str(), planner.c_str());
@@ -174,7 +174,7 @@ void execute(ros::NodeHandle& nh, ros::NodeHandle& pnh, const std::string& plann
   const auto cases = !case_file.empty() ? core::readCases(case_file, rules) : rules.evalCases();
   const std::string out = core::strictParam<std::string>(pnh, "out", "");
   RosSim sim(nh, rules, wait);
-  Reporter reporter(nh, sim);
+  Reporter reporter(nh, sim, rules.goalRadius());
   connect(planner, sim, reporter, listeners);
   core::Rng rng = core::RunRngs::eval(loaded.config.seed, loaded.step, deterministic);
   std::vector<core::EpisodeOutcome> outcomes;

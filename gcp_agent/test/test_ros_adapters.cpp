@@ -147,4 +147,17 @@ TEST(ReporterSeam, StatusAndSwitchMessagesCarryTheRunsFigures) {
   EXPECT_EQ(m.plan_left, 1u);
   ASSERT_EQ(m.new_bg.size(), 2u);
   EXPECT_FLOAT_EQ(m.new_bg[1], 2.6f);
+
+  // the switch drawn for rviz: bg and fg where the message puts them, in its frame, as wide as the goal radius
+  const visualization_msgs::MarkerArray marks = agent::goalMarkers(m, 0.15);
+  ASSERT_EQ(marks.markers.size(), 2u);
+  EXPECT_EQ(marks.markers[0].ns, "bg");
+  EXPECT_EQ(marks.markers[1].ns, "fg");
+  EXPECT_EQ(marks.markers[0].header.frame_id, "map");
+  EXPECT_DOUBLE_EQ(marks.markers[0].pose.position.y, 2.6f);
+  EXPECT_DOUBLE_EQ(marks.markers[0].scale.x, 0.3);
+  EXPECT_EQ(marks.markers[0].action, visualization_msgs::Marker::ADD);
+  gcp_msgs::GoalSwitch cart = m;  // a 1-D goal (GC-Cartpole) has nothing to draw
+  cart.new_bg = cart.fg = {0.5f};
+  EXPECT_EQ(agent::goalMarkers(cart, 0.1).markers[1].action, visualization_msgs::Marker::DELETE);
 }

@@ -2,7 +2,7 @@
 // planner_node: the planner of an environment of gcp_core behind two services.
 //   ~env (string, default dubins_hallway): environment whose YAML names the planner and the map
 //   ~planner_type (string, default ""): graph | line | ompl instead of the YAML's planner.type
-//   ~frame_id (string, default world): frame of the published plan
+//   ~frame_id (string, default map): frame of the published plan (REP 105)
 // Services: plan_path (gcp_msgs/PlanPath), next_goals (gcp_msgs/NextGoals, one call per batch).
 // Topics: plan (nav_msgs/Path, 2-D goals), plan_markers (visualization_msgs/MarkerArray).
 #include <gcp_msgs/NextGoals.h>
@@ -23,7 +23,7 @@ class PlannerRos {
  public:
   PlannerRos(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
     env_name_ = core::strictParam<std::string>(pnh, "env", "dubins_hallway");
-    frame_ = core::strictParam<std::string>(pnh, "frame_id", "world");
+    frame_ = core::strictParam<std::string>(pnh, "frame_id", "map");
     YAML::Node cfg = core::loadEnvConfig(env_name_);
     const std::string type = core::strictParam<std::string>(pnh, "planner_type", "");
     core::selectPlanner(cfg, type);

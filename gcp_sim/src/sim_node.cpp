@@ -6,13 +6,18 @@
 //   ~seed (int, 0)                  seed of the training draws of resets without draw_state (agent_node hands its
 //                                   own stream with each reset, so this serves other clients only)
 //   ~dt (double)                    simulated seconds per step, published on /clock (default: the environment's)
-//   ~frame_id (string, world)       fixed frame; the agent frame is "agent"
-// Topics: state (gcp_msgs/State, out), action (gcp_msgs/Action, in), /clock, tf world -> agent,
-// markers (visualization_msgs/MarkerArray: walls and goal). Service: reset (gcp_msgs/Reset).
+//   ~frame_id (string, map)         fixed frame (REP 105)
+//   ~child_frame_id (string, base_link)  the agent's frame
+//   ~publish_clock (bool, true)     publish the simulated time on /clock (the launch files set /use_sim_time with it)
+// Topics: state (gcp_msgs/State, out), action (gcp_msgs/Action, in), /clock, tf map -> base_link, map
+// (nav_msgs/OccupancyGrid, latched: the walls of grid-map environments), markers (visualization_msgs/MarkerArray:
+// the final goal). Service: reset (gcp_msgs/Reset). Time advances by dt with every step and every reset, so no two
+// transforms of base_link share a stamp.
 #include <gcp_msgs/Action.h>
 #include <gcp_msgs/Reset.h>
 #include <gcp_msgs/State.h>
 #include <geometry_msgs/TransformStamped.h>
+#include <nav_msgs/OccupancyGrid.h>
 #include <ros/ros.h>
 #include <rosgraph_msgs/Clock.h>
 #include <tf2_ros/transform_broadcaster.h>
@@ -34,7 +39,11 @@ class SimRos {
   SimRos(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
     const std::string env_name = core::strictParam<std::string>(pnh, "env", "dubins_hallway");
     const std::string mode = core::strictParam<std::string>(pnh, "mode", "lockstep");
-    frame_ = core::strictParam<std::string>(pnh, "frame_id", "world");
+    frame_ = core::strictParam<std::string>(pnh, "frame_id", "map");
+    child_frame_ = core::strictParam<std::string>(pnh, "child_frame_id", "base_link");
+    publish_clock_ = core::strictParam(pnh, "publish_clock", true);
+    if (frame_.empty() || child_frame_.empty() || frame_ == child_frame_)
+      throw core::UsageError("~frame_id and ~child_frame_id must be two different non-empty frame names");
     const int seed = core::strictParam(pnh, "seed", 0);
     const double rate = core::strictParam(pnh, "rate", 10.0);
     if (mode != "lockstep" && mode != "realtime") throw core::UsageError("~mode must be lockstep or realtime, got '" + mode + "'");
@@ -46,8 +55,17 @@ class SimRos {
     if (!(dt_ > 0)) throw core::UsageError("~dt must be positive");
     rng_ = core::RunRngs(static_cast<std::uint64_t>(seed)).env;
     state_pub_ = nh.advertise<gcp_msgs::State>("state", 10);
-    clock_pub_ = nh.advertise<rosgraph_msgs::Clock>("/clock", 10);
+    if (publish_clock_) {
+      // latched, and valid from the start: a node that joins between two lock-step states (rosbag record waits for
+      // a valid time before it subscribes) has the current time at once
+      clock_pub_ = nh.advertise<rosgraph_msgs::Clock>("/clock", 10, true);
+      publishClock();
+    }
     marker_pub_ = nh.advertise<visualization_msgs::MarkerArray>("markers", 1, true);
+    if (const core::GridMap* map = env_->gridMap()) {
+      map_pub_ = nh.advertise<nav_msgs::OccupancyGrid>("map", 1, true);
+      map_pub_.publish(occupancyGrid(*map));
+    }
     action_sub_ = nh.subscribe("action", 10, &SimRos::onAction, this, ros::TransportHints().tcpNoDelay());
     reset_srv_ = nh.advertiseService("reset", &SimRos::onReset, this);
     if (realtime_) timer_ = nh.createWallTimer(ros::WallDuration(1.0 / rate), [this](const ros::WallTimerEvent&) { tick(); });
@@ -129,10 +147,8 @@ class SimRos {
   }
 
   gcp_msgs::State publish(const core::StepResult* r) {
-    sim_time_ += ros::Duration(r != nullptr ? dt_ : 0.0);
-    rosgraph_msgs::Clock clock;
-    clock.clock = sim_time_;
-    clock_pub_.publish(clock);
+    sim_time_ += ros::Duration(dt_);
+    publishClock();
     gcp_msgs::State s;
     s.header.stamp = sim_time_;
     s.header.frame_id = frame_;
@@ -154,7 +170,7 @@ class SimRos {
     geometry_msgs::TransformStamped tf;
     tf.header.stamp = sim_time_;
     tf.header.frame_id = frame_;
-    tf.child_frame_id = "agent";
+    tf.child_frame_id = child_frame_;
     tf.transform.translation.x = pose[0];
     tf.transform.translation.y = pose[1];
     tf.transform.translation.z = pose[2];
@@ -162,6 +178,28 @@ class SimRos {
     tf.transform.rotation.w = std::cos(pose[3] / 2);
     tf_.sendTransform(tf);
     return s;
+  }
+
+  void publishClock() {
+    if (!publish_clock_) return;
+    rosgraph_msgs::Clock clock;
+    clock.clock = sim_time_;
+    clock_pub_.publish(clock);
+  }
+
+  /// The walls as a map: one cell per grid cell, 100 for a wall and 0 for free, row 0 at the map frame's origin.
+  nav_msgs::OccupancyGrid occupancyGrid(const core::GridMap& map) const {
+    nav_msgs::OccupancyGrid g;
+    g.header.frame_id = frame_;
+    g.info.resolution = static_cast<float>(map.cellSize());
+    g.info.width = static_cast<std::uint32_t>(map.cols());
+    g.info.height = static_cast<std::uint32_t>(map.rows());
+    g.info.origin.orientation.w = 1.0;
+    g.data.resize(static_cast<std::size_t>(map.cols()) * static_cast<std::size_t>(map.rows()));
+    for (int cy = 0; cy < map.rows(); ++cy)
+      for (int cx = 0; cx < map.cols(); ++cx)
+        g.data[static_cast<std::size_t>(cy) * static_cast<std::size_t>(map.cols()) + static_cast<std::size_t>(cx)] = map.wallCell(cx, cy) ? 100 : 0;
+    return g;
   }
 
   void publishMarkers() {
@@ -178,37 +216,19 @@ class SimRos {
     goal.color.r = 1.0f;
     goal.color.a = 1.0f;
     arr.markers.push_back(goal);
-    if (const core::GridMap* map = env_->gridMap()) {
-      visualization_msgs::Marker walls = goal;
-      walls.ns = "walls";
-      walls.type = visualization_msgs::Marker::CUBE_LIST;
-      walls.pose.position.x = walls.pose.position.y = 0.0;
-      walls.scale.x = walls.scale.y = map->cellSize();
-      walls.scale.z = 0.1;
-      walls.color.r = walls.color.g = walls.color.b = 0.4f;
-      for (int cy = 0; cy < map->rows(); ++cy)
-        for (int cx = 0; cx < map->cols(); ++cx)
-          if (map->wallCell(cx, cy)) {
-            geometry_msgs::Point p;
-            p.x = (cx + 0.5) * map->cellSize();
-            p.y = (cy + 0.5) * map->cellSize();
-            walls.points.push_back(p);
-          }
-      arr.markers.push_back(walls);
-    }
     marker_pub_.publish(arr);
   }
 
   std::unique_ptr<core::Env> env_;
   core::Rng rng_;
-  std::string frame_;
+  std::string frame_, child_frame_;
   double dt_ = 0.1;
-  bool realtime_ = false, done_ = false;
+  bool realtime_ = false, done_ = false, publish_clock_ = true;
   std::uint32_t episode_ = 0, step_ = 0;
   core::Vector last_action_;
-  ros::Time sim_time_{0, 0};
+  ros::Time sim_time_{0, 1};  // valid (non-zero) before the first step
   std::mutex mutex_;
-  ros::Publisher state_pub_, clock_pub_, marker_pub_;
+  ros::Publisher state_pub_, clock_pub_, marker_pub_, map_pub_;
   ros::Subscriber action_sub_;
   ros::ServiceServer reset_srv_;
   ros::WallTimer timer_;

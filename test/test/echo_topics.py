@@ -16,7 +16,8 @@ from gcp_msgs.msg import GoalSwitch
 
 GRAPH = {"/sim", "/planner", "/agent"}
 # what the three nodes publish in train mode (the test fails when one is missing, so a new topic is added here)
-EXPECTED = {"/clock", "/tf", "/state", "/action", "/goal_switch", "/status", "/markers", "/plan", "/plan_markers"}
+EXPECTED = {"/clock", "/tf", "/map", "/state", "/action", "/goal_switch", "/goal_markers", "/status", "/markers", "/plan",
+            "/plan_markers"}
 
 
 def graph_topics(master):

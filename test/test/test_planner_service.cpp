@@ -65,7 +65,7 @@ TEST(PlannerNode, PublishesTheLastPlanAsAPath) {
   for (int i = 0; i < 100 && (!last || last->poses.size() * 2 != srv.response.goals.size()); ++i) ros::Duration(0.05).sleep();
   ASSERT_TRUE(last);
   EXPECT_EQ(last->poses.size() * 2, srv.response.goals.size());
-  EXPECT_EQ(last->header.frame_id, "world");
+  EXPECT_EQ(last->header.frame_id, "map");
   EXPECT_FLOAT_EQ(last->poses.back().pose.position.x, 3.75f);
 }
 

@@ -4,6 +4,7 @@
 // meanwhile holds as many goal_switch messages as the agent reports.
 #include <gcp_msgs/Action.h>
 #include <gcp_msgs/GoalSwitch.h>
+#include <gcp_msgs/TrainingStatus.h>
 #include <gtest/gtest.h>
 #include <ros/master.h>
 #include <ros/network.h>
@@ -112,4 +113,20 @@ TEST(Train, TheRosRunIsGcpTrainsRunAndItsBagHoldsEverySwitch) {
     EXPECT_EQ(g->reason, "reached");
     EXPECT_EQ(g->previous_bg.size(), 2u);
   }
+  // all that rviz needs to show the run again (rosbag play --clock BAG): the clock, the agent's frame, the map, the
+  // plans, the goals and the status
+  EXPECT_GE(count(bag, "clock"), steps) << "a tick per step (and per reset)";
+  EXPECT_GE(count(bag, "tf"), steps);
+  EXPECT_EQ(count(bag, "map"), 1) << "the latched OccupancyGrid, once";
+  EXPECT_GE(count(bag, "markers"), 1);
+  EXPECT_GT(count(bag, "plan"), 5) << "planner:=service publishes each plan";
+  EXPECT_EQ(count(bag, "goal_markers"), static_cast<int>(status->goal_switches));
+  EXPECT_GE(count(bag, "status"), 3);
+  // one clock: under /use_sim_time every stamp and the bag's own times are simulated seconds (a few hundred for 3000
+  // Dubins steps), not wall time (1.8e9 s)
+  rosbag::View all(bag);
+  EXPECT_GT(all.getBeginTime().toSec(), 0.0);
+  EXPECT_LT(all.getEndTime().toSec(), 1e5);
+  rosbag::View st(bag, rosbag::TopicQuery(std::vector<std::string>{"status", "/status"}));
+  for (const rosbag::MessageInstance& mi : st) EXPECT_LT(mi.instantiate<gcp_msgs::TrainingStatus>()->header.stamp.toSec(), 1e5);
 }

@@ -6,8 +6,9 @@
 
 namespace gcp::agent {
 
-Reporter::Reporter(ros::NodeHandle& nh, const RosSim& sim) : sim_(sim) {
+Reporter::Reporter(ros::NodeHandle& nh, const RosSim& sim, double goal_radius) : sim_(sim), goal_radius_(goal_radius) {
   switch_pub_ = nh.advertise<gcp_msgs::GoalSwitch>("goal_switch", 100);
+  goal_markers_pub_ = nh.advertise<visualization_msgs::MarkerArray>("goal_markers", 1, true);
   status_pub_ = nh.advertise<gcp_msgs::TrainingStatus>("status", 1, true);
 }
 
@@ -36,6 +37,31 @@ gcp_msgs::GoalSwitch switchMessage(const core::GoalSwitch& sw, const gcp_msgs::S
   return m;
 }
 
+visualization_msgs::MarkerArray goalMarkers(const gcp_msgs::GoalSwitch& m, double goal_radius) {
+  visualization_msgs::MarkerArray arr;
+  const std::pair<const std::vector<float>*, const char*> goals[] = {{&m.new_bg, "bg"}, {&m.fg, "fg"}};
+  for (const auto& [g, name] : goals) {
+    visualization_msgs::Marker k;
+    k.header = m.header;
+    k.ns = name;
+    k.type = visualization_msgs::Marker::SPHERE;
+    k.action = g->size() >= 2 ? visualization_msgs::Marker::ADD : visualization_msgs::Marker::DELETE;  // 1-D goals: none
+    if (g->size() >= 2) {
+      k.pose.position.x = (*g)[0];
+      k.pose.position.y = (*g)[1];
+    }
+    k.pose.position.z = 0.05;  // over the map and the plan
+    k.pose.orientation.w = 1.0;
+    k.scale.x = k.scale.y = 2 * goal_radius;
+    k.scale.z = 0.05;
+    k.color.r = 1.0f;
+    k.color.g = name[0] == 'b' ? 0.9f : 0.5f;
+    k.color.a = 0.8f;
+    arr.markers.push_back(k);
+  }
+  return arr;
+}
+
 gcp_msgs::TrainingStatus statusMessage(const core::TrainProgress& p, std::uint64_t switches, bool done) {
   gcp_msgs::TrainingStatus st;
   st.steps = static_cast<std::uint64_t>(p.step);
@@ -50,7 +76,9 @@ gcp_msgs::TrainingStatus statusMessage(const core::TrainProgress& p, std::uint64
 }
 
 void Reporter::onSwitch(const core::GoalSwitch& sw) {
-  switch_pub_.publish(switchMessage(sw, sim_.last()));
+  const gcp_msgs::GoalSwitch m = switchMessage(sw, sim_.last());
+  switch_pub_.publish(m);
+  goal_markers_pub_.publish(goalMarkers(m, goal_radius_));
   ++switches_;
 }
 

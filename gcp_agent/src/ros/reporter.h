@@ -1,9 +1,10 @@
-// What agent_node tells the ROS graph: every goal switch on goal_switch, a 1 Hz status on status (latched),
-// and the trainer's progress lines on rosout.
+// What agent_node tells the ROS graph: every goal switch on goal_switch with the new bg and fg drawn on
+// goal_markers (latched), a 1 Hz status on status (latched), and the trainer's progress lines on rosout.
 #pragma once
 #include <gcp_msgs/GoalSwitch.h>
 #include <gcp_msgs/TrainingStatus.h>
 #include <ros/ros.h>
+#include <visualization_msgs/MarkerArray.h>
 
 #include <sstream>
 
@@ -16,11 +17,13 @@ namespace gcp::agent {
 gcp_msgs::TrainingStatus statusMessage(const core::TrainProgress& p, std::uint64_t switches, bool done);
 /// The goal_switch message of a switch caused by state `s`.
 gcp_msgs::GoalSwitch switchMessage(const core::GoalSwitch& sw, const gcp_msgs::State& s);
+/// The markers of a switch: the new bg (yellow) and fg (orange) as spheres of the goal radius, in its frame.
+visualization_msgs::MarkerArray goalMarkers(const gcp_msgs::GoalSwitch& m, double goal_radius);
 
 /// Publishes goal switches and the 1 Hz status of a run.
 class Reporter : public core::TrainObserver {
  public:
-  Reporter(ros::NodeHandle& nh, const RosSim& sim);
+  Reporter(ros::NodeHandle& nh, const RosSim& sim, double goal_radius);
   /// Wait until `listeners` nodes subscribe to goal_switch (a recorder started with the launch file).
   void waitForListeners(int listeners, double seconds);
   void onSwitch(const core::GoalSwitch& sw) override;
@@ -33,7 +36,8 @@ class Reporter : public core::TrainObserver {
 
  private:
   const RosSim& sim_;
-  ros::Publisher switch_pub_, status_pub_;
+  ros::Publisher switch_pub_, status_pub_, goal_markers_pub_;
+  double goal_radius_;
   core::TrainProgress progress_;
   ros::WallTime last_status_;
   std::uint64_t switches_ = 0;
