@@ -1,6 +1,6 @@
 <!-- Execute a checkpoint trained by gcp_train (or train.launch) on the environment's evaluation set:
      sim_node in lock-step, planner_node, and agent_node without learning.
-     roslaunch gcp_launch execute.launch run:=runs/gcp2_s0 [record:=true] -->
+     roslaunch gcp_launch execute.launch run:=$PWD/runs/dubins_hallway/gcp2_s0 [realtime:=true speed:=1.0 rviz:=true record:=true] -->
 <launch>
   <!-- ROS 1 has no authentication: the nodes bind to loopback unless ROS_IP or ROS_HOSTNAME says otherwise (export
        ROS_IP=127.0.0.1 before roslaunch for the master too; see README, "Network") -->
@@ -8,6 +8,8 @@
   <arg name="run" doc="run folder with config.yaml and checkpoint.bin (written by gcp_train)"/>
   <arg name="env" default="dubins_hallway" doc="environment name; must be the one the run was trained on"/>
   <arg name="episodes" default="1" doc="episodes per case"/>
+  <arg name="realtime" default="false" doc="true: sim_node steps on its own clock at the environment's step time (to watch the policy drive in rviz), the agent acting on each state as it comes; false: lock-step, as fast as the agent answers"/>
+  <arg name="speed" default="1.0" doc="realtime: simulated seconds per wall second (2.0: twice as fast)"/>
   <arg name="deterministic" default="true" doc="true: the policy's mean action (to watch it); false: sampled actions, as the paper's evaluation"/>
   <arg name="cases" default="eval_set" doc="CSV of cases with columns start and goal (eval_set: the environment's evaluation set)"/>
   <arg name="planner" default="service" doc="service: plans from planner_node; local: the same planner inside agent_node"/>
@@ -32,7 +34,8 @@
   </node>
   <node pkg="gcp_sim" type="sim_node" name="sim" output="log">
     <param name="env" value="$(arg env)"/>
-    <param name="mode" value="lockstep"/>
+    <param name="mode" value="$(eval 'realtime' if arg('realtime') else 'lockstep')"/>
+    <param name="speed" value="$(arg speed)"/>
     <param name="frame_id" value="$(arg frame_id)"/>
     <param name="child_frame_id" value="$(arg child_frame_id)"/>
     <param name="publish_clock" value="$(arg sim_time)"/>

@@ -21,7 +21,8 @@ if(CATKIN_ENABLE_TESTING)
   foreach(client planner_service sim_lockstep sim_envs execute train faults bad_ros_inputs resume_ros)
     gcp_link(${client}_test)
   endforeach()
-  # execute_test compares agent_node's results.csv with gcp_eval's
+  # execute_test compares agent_node's results.csv with gcp_eval's, in lock-step and in real time
+  add_rostest(test/execute_realtime.test DEPENDENCIES execute_test)
   target_compile_definitions(execute_test PRIVATE GCP_EVAL="$<TARGET_FILE:gcp_eval>")
   add_dependencies(execute_test gcp_eval)
   target_compile_definitions(resume_ros_test PRIVATE GCP_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}/test")

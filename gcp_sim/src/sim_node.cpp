@@ -1,8 +1,11 @@
 // sim_node: an environment of gcp_core behind topics.
 //   ~env (string, dubins_hallway)   environment by name
 //   ~mode (string, lockstep)        lockstep: each valid action is answered by exactly one state;
-//                                   realtime: steps at ~rate Hz holding the last action
-//   ~rate (double, 10)              steps per second in realtime mode
+//                                   realtime: steps at ~rate Hz with the latest action, from an episode's first
+//                                   action to its end (a step that comes before the agent's next action holds the
+//                                   previous one, counted in the log)
+//   ~speed (double, 1)              realtime: simulated seconds per wall second (steps at speed / dt Hz)
+//   ~rate (double)                  realtime: steps per second instead (default speed / dt)
 //   ~seed (int, 0)                  seed of the training draws of resets without draw_state (agent_node hands its
 //                                   own stream with each reset, so this serves other clients only)
 //   ~dt (double)                    simulated seconds per step, published on /clock (default: the environment's)
@@ -45,14 +48,16 @@ class SimRos {
     if (frame_.empty() || child_frame_.empty() || frame_ == child_frame_)
       throw core::UsageError("~frame_id and ~child_frame_id must be two different non-empty frame names");
     const int seed = core::strictParam(pnh, "seed", 0);
-    const double rate = core::strictParam(pnh, "rate", 10.0);
+    const double speed = core::strictParam(pnh, "speed", 1.0);
     if (mode != "lockstep" && mode != "realtime") throw core::UsageError("~mode must be lockstep or realtime, got '" + mode + "'");
     if (seed < 0) throw core::UsageError("~seed must be >= 0");
-    if (!(rate > 0)) throw core::UsageError("~rate must be positive");
+    if (!(speed > 0) || !std::isfinite(speed)) throw core::UsageError("~speed must be a positive number (1: real time)");
     realtime_ = mode == "realtime";
     env_ = core::makeEnv(core::loadEnvConfig(env_name));
     dt_ = core::strictParam(pnh, "dt", env_->stepSeconds());
     if (!(dt_ > 0)) throw core::UsageError("~dt must be positive");
+    const double rate = core::strictParam(pnh, "rate", speed / env_->stepSeconds());
+    if (!(rate > 0) || !std::isfinite(rate)) throw core::UsageError("~rate must be positive");
     rng_ = core::RunRngs(static_cast<std::uint64_t>(seed)).env;
     state_pub_ = nh.advertise<gcp_msgs::State>("state", 10);
     if (publish_clock_) {
@@ -69,7 +74,8 @@ class SimRos {
     action_sub_ = nh.subscribe("action", 10, &SimRos::onAction, this, ros::TransportHints().tcpNoDelay());
     reset_srv_ = nh.advertiseService("reset", &SimRos::onReset, this);
     if (realtime_) timer_ = nh.createWallTimer(ros::WallDuration(1.0 / rate), [this](const ros::WallTimerEvent&) { tick(); });
-    ROS_INFO("sim_node: %s in %s mode (call reset to start an episode)", env_name.c_str(), mode.c_str());
+    if (realtime_) ROS_INFO("sim_node: %s in realtime mode, %.4g steps/s (%.4g x real time)", env_name.c_str(), rate, rate * dt_);
+    else ROS_INFO("sim_node: %s in lockstep mode (call reset to start an episode)", env_name.c_str());
   }
 
  private:
@@ -99,9 +105,12 @@ class SimRos {
       ROS_WARN("sim_node: reset refused: %s", e.what());
       return true;
     }
+    if (held_ > 0) ROS_WARN("sim_node: episode %u: %u of %u steps held the previous action (the agent was late)", episode_, held_, step_);
     ++episode_;
     step_ = 0;
     done_ = false;
+    acted_ = false;
+    held_ = 0;
     last_action_ = core::Vector::Zero(env_->actionDim());
     res.state = publish(nullptr);
     res.success = true;
@@ -117,6 +126,8 @@ class SimRos {
       return;
     }
     last_action_ = Eigen::Map<const core::Vector>(a.values.data(), env_->actionDim());
+    acted_ = true;  // realtime: the episode's clock starts with its first action
+    action_step_ = a.step;
     if (!realtime_) stepOnce();
   }
 
@@ -136,7 +147,9 @@ class SimRos {
 
   void tick() {
     std::lock_guard<std::mutex> lock(mutex_);
-    if (episode_ > 0 && !done_) stepOnce();
+    if (episode_ == 0 || done_ || !acted_) return;
+    if (action_step_ != step_) ++held_;  // no action for this state yet: the previous one again
+    stepOnce();
   }
 
   void stepOnce() {
@@ -223,8 +236,8 @@ class SimRos {
   core::Rng rng_;
   std::string frame_, child_frame_;
   double dt_ = 0.1;
-  bool realtime_ = false, done_ = false, publish_clock_ = true;
-  std::uint32_t episode_ = 0, step_ = 0;
+  bool realtime_ = false, done_ = false, publish_clock_ = true, acted_ = false;
+  std::uint32_t episode_ = 0, step_ = 0, action_step_ = 0, held_ = 0;
   core::Vector last_action_;
   ros::Time sim_time_{0, 1};  // valid (non-zero) before the first step
   std::mutex mutex_;

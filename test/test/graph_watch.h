@@ -22,6 +22,8 @@ class GraphWatch {
     state_sub_ = nh.subscribe<gcp_msgs::State>("state", 1000, [this](const gcp_msgs::StateConstPtr& s) {
       std::lock_guard<std::mutex> l(m_);
       states_[{s->episode, s->step}] = *s;
+      last_state_ = ros::WallTime::now();
+      if (first_state_.isZero()) first_state_ = last_state_;
     });
     switch_sub_ = nh.subscribe<gcp_msgs::GoalSwitch>("goal_switch", 1000, [this](const gcp_msgs::GoalSwitchConstPtr& g) {
       std::lock_guard<std::mutex> l(m_);
@@ -68,6 +70,18 @@ class GraphWatch {
     }
   }
 
+  /// States received that a step produced (not a reset's).
+  std::size_t stepStates() {
+    std::lock_guard<std::mutex> l(m_);
+    std::size_t n = 0;
+    for (const auto& kv : states_) n += kv.first.second > 0;
+    return n;
+  }
+  /// Wall seconds from the first state received to the last.
+  double stateSpan() {
+    std::lock_guard<std::mutex> l(m_);
+    return (last_state_ - first_state_).toSec();
+  }
   gcp_msgs::TrainingStatusConstPtr status() {
     std::lock_guard<std::mutex> l(m_);
     return status_;
@@ -84,6 +98,7 @@ class GraphWatch {
 
  private:
   std::mutex m_;
+  ros::WallTime first_state_, last_state_;
   std::map<std::pair<std::uint32_t, std::uint32_t>, gcp_msgs::State> states_;
   std::vector<gcp_msgs::GoalSwitch> switches_;
   gcp_msgs::TrainingStatusConstPtr status_;

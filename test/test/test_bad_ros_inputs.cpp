@@ -221,6 +221,7 @@ TEST(BadRosInputs, NodesStartedWithBadParametersStopWithExitCode2AndSayWhich) {
       {"gcp_sim sim_node", "_seed:=-1", "~seed must be >= 0"},
       {"gcp_sim sim_node", "_rate:=fast", "~rate has the wrong type"},
       {"gcp_sim sim_node", "_mode:=realtime _rate:=0", "~rate must be positive"},
+      {"gcp_sim sim_node", "_mode:=realtime _speed:=0", "~speed must be a positive number"},
       {"gcp_sim sim_node", "_mode:=fast", "~mode must be lockstep or realtime"},
       {"gcp_sim sim_node", "_env:=nope", "unknown environment 'nope'"},
       {"gcp_sim sim_node", "_env:=5", "~env has the wrong type"},
