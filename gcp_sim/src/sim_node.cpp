@@ -14,7 +14,7 @@
 //   ~publish_clock (bool, true)     publish the simulated time on /clock (the launch files set /use_sim_time with it)
 // Topics: state (gcp_msgs/State, out), action (gcp_msgs/Action, in), /clock, tf map -> base_link, map
 // (nav_msgs/OccupancyGrid, latched: the walls of grid-map environments), markers (visualization_msgs/MarkerArray:
-// the final goal). Service: reset (gcp_msgs/Reset). Time advances by dt with every step and every reset, so no two
+// the final goal, and the agent as an arrow in its own frame). Service: reset (gcp_msgs/Reset). Time advances by dt with every step and every reset, so no two
 // transforms of base_link share a stamp.
 #include <gcp_msgs/Action.h>
 #include <gcp_msgs/Reset.h>
@@ -229,6 +229,20 @@ class SimRos {
     goal.color.r = 1.0f;
     goal.color.a = 1.0f;
     arr.markers.push_back(goal);
+    visualization_msgs::Marker agent;  // drawn in the agent's frame, so rviz moves it with each transform
+    agent.header.frame_id = child_frame_;
+    agent.header.stamp = sim_time_;
+    agent.ns = "agent";
+    agent.type = visualization_msgs::Marker::ARROW;
+    agent.frame_locked = true;
+    agent.pose.orientation.w = 1.0;
+    agent.scale.x = 0.35;
+    agent.scale.y = agent.scale.z = 0.12;
+    agent.color.r = 0.2f;
+    agent.color.g = 0.5f;
+    agent.color.b = 1.0f;
+    agent.color.a = 1.0f;
+    arr.markers.push_back(agent);
     marker_pub_.publish(arr);
   }
 
