@@ -1,12 +1,14 @@
 <!-- Execute a checkpoint trained by gcp_train (or train.launch) on the environment's evaluation set:
      sim_node in lock-step, planner_node, and agent_node without learning.
-     roslaunch gcp_launch execute.launch run:=$PWD/runs/dubins_hallway/gcp2_s0 [realtime:=true speed:=1.0 rviz:=true record:=true] -->
+     roslaunch gcp_launch execute.launch run:=runs/dubins_hallway/gcp2_s0 [realtime:=true speed:=1.0 rviz:=true record:=true]
+     The environment is the run's (its config.yaml); relative paths (run, cases, out, bag) are taken from the folder
+     roslaunch was started in. -->
 <launch>
   <!-- ROS 1 has no authentication: the nodes bind to loopback unless ROS_IP or ROS_HOSTNAME says otherwise (export
        ROS_IP=127.0.0.1 before roslaunch for the master too; see README, "Network") -->
   <env if="$(eval optenv('ROS_HOSTNAME', '') == '')" name="ROS_IP" value="$(optenv ROS_IP 127.0.0.1)"/>
-  <arg name="run" doc="run folder with config.yaml and checkpoint.bin (written by gcp_train)"/>
-  <arg name="env" default="dubins_hallway" doc="environment name; must be the one the run was trained on"/>
+  <arg name="run" doc="run folder with config.yaml and checkpoint.bin (written by gcp_train or train.launch)"/>
+  <arg name="env" default="run" doc="run: the environment the run's config.yaml names (with its env_config); a name given here must be that one"/>
   <arg name="episodes" default="1" doc="episodes per case"/>
   <arg name="realtime" default="false" doc="true: sim_node steps on its own clock at the environment's step time (to watch the policy drive in rviz), the agent acting on each state as it comes; false: lock-step, as fast as the agent answers"/>
   <arg name="speed" default="1.0" doc="realtime: simulated seconds per wall second (2.0: twice as fast)"/>
@@ -25,15 +27,28 @@
   <arg name="sim_time" default="true" doc="sim_node publishes the simulated time on /clock and every node stamps with it (/use_sim_time); false: wall time, no /clock"/>
   <arg name="frame_id" default="map" doc="fixed frame of the map, plans and goals (REP 105)"/>
   <arg name="child_frame_id" default="base_link" doc="the agent's frame (tf frame_id -> child_frame_id)"/>
+  <arg name="ns" default="" doc="namespace of the whole graph: its topics, services, /clock and /tf"/>
   <param name="/use_sim_time" value="$(arg sim_time)"/>
+  <!-- relative paths from where roslaunch was started (its nodes run in ~/.ros) -->
+  <arg name="here" value="$(optenv PWD .)/"/>
+  <arg name="run_path" value="$(eval arg('run') if arg('run').startswith('/') else arg('here') + arg('run'))"/>
+  <arg name="out_path" value="$(eval arg('out') if arg('out') == '' or arg('out').startswith('/') else arg('here') + arg('out'))"/>
+  <arg name="cases_path" value="$(eval arg('cases') if arg('cases') == 'eval_set' or arg('cases').startswith('/') else arg('here') + arg('cases'))"/>
+  <arg name="bag_path" value="$(eval arg('run_path') + '/execute.bag' if arg('bag') == 'auto' else arg('bag') if arg('bag').startswith('/') else arg('here') + arg('bag'))"/>
 
-  <node pkg="gcp_planner" type="planner_node" name="planner" output="log">
-    <param name="env" value="$(arg env)"/>
+  <group ns="$(eval arg('ns') or '/')">
+  <!-- a namespaced graph keeps its clock and transforms to itself -->
+  <remap if="$(eval arg('ns') != '')" from="/clock" to="clock"/>
+  <remap if="$(eval arg('ns') != '')" from="/tf" to="tf"/>
+  <node pkg="gcp_planner" type="planner_node" name="planner" output="screen" required="$(arg required)">
+    <param name="run" value="$(arg run_path)"/>
+    <param if="$(eval arg('env') != 'run')" name="env" value="$(arg env)"/>
     <param if="$(eval arg('planner_type') != 'yaml')" name="planner_type" value="$(arg planner_type)"/>
     <param name="frame_id" value="$(arg frame_id)"/>
   </node>
-  <node pkg="gcp_sim" type="sim_node" name="sim" output="log">
-    <param name="env" value="$(arg env)"/>
+  <node pkg="gcp_sim" type="sim_node" name="sim" output="screen" required="$(arg required)">
+    <param name="run" value="$(arg run_path)"/>
+    <param if="$(eval arg('env') != 'run')" name="env" value="$(arg env)"/>
     <param name="mode" value="$(eval 'realtime' if arg('realtime') else 'lockstep')"/>
     <param name="speed" value="$(arg speed)"/>
     <param name="frame_id" value="$(arg frame_id)"/>
@@ -42,16 +57,18 @@
   </node>
   <node pkg="gcp_agent" type="agent_node" name="agent" output="screen" required="$(arg required)">
     <param name="mode" value="execute"/>
-    <param name="run" value="$(arg run)"/>
+    <param name="run" value="$(arg run_path)"/>
+    <param if="$(eval arg('env') != 'run')" name="env" value="$(arg env)"/>
     <param name="episodes" value="$(arg episodes)"/>
     <param name="deterministic" value="$(arg deterministic)"/>
-    <param if="$(eval arg('cases') != 'eval_set')" name="cases" value="$(arg cases)"/>
-    <param if="$(eval arg('out') != '')" name="out" value="$(arg out)"/>
+    <param if="$(eval arg('cases') != 'eval_set')" name="cases" value="$(arg cases_path)"/>
+    <param if="$(eval arg('out') != '')" name="out" value="$(arg out_path)"/>
     <param name="planner" value="$(arg planner)"/>
     <param if="$(eval arg('planner_type') != 'yaml')" name="planner_type" value="$(arg planner_type)"/>
     <param name="listeners" value="$(arg listeners)"/>
     <param name="linger" value="$(eval not arg('required'))"/>
   </node>
-  <node if="$(arg record)" pkg="gcp_launch" type="record_bag" name="record" args="$(eval (arg('run') + '/execute.bag' if arg('bag') == 'auto' else arg('bag')) + ' ' + arg('record_topics'))"/>
+  <node if="$(arg record)" pkg="gcp_launch" type="record_bag" name="record" args="$(arg bag_path) $(arg record_topics)"/>
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(find gcp_launch)/rviz/gcp.rviz"/>
+  </group>
 </launch>

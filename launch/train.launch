@@ -2,12 +2,13 @@
      agent_node in train mode, which writes the run folder gcp_train writes (config.yaml, train.csv,
      eval.csv, checkpoint.bin, best.bin, resume.bin) and publishes goal_switch and status; resume:=true continues
      a run that was stopped.
-     roslaunch gcp_launch train.launch out:=$PWD/runs/ros_gcp2_s0 [seed:=0 steps:=100000 record:=true rviz:=true] -->
+     roslaunch gcp_launch train.launch out:=runs/ros_gcp2_s0 [seed:=0 steps:=100000 record:=true rviz:=true ns:=s0]
+     Relative paths (out, config, params, bag) are taken from the folder roslaunch was started in. -->
 <launch>
   <!-- ROS 1 has no authentication: the nodes bind to loopback unless ROS_IP or ROS_HOSTNAME says otherwise (export
        ROS_IP=127.0.0.1 before roslaunch for the master too; see README, "Network") -->
   <env if="$(eval optenv('ROS_HOSTNAME', '') == '')" name="ROS_IP" value="$(optenv ROS_IP 127.0.0.1)"/>
-  <arg name="out" doc="run folder to write (an absolute path: roslaunch runs nodes in ~/.ros)"/>
+  <arg name="out" doc="run folder to write (relative: to the folder roslaunch was started in)"/>
   <arg name="env" default="dubins_hallway" doc="environment name (a YAML in gcp_core's config/envs)"/>
   <arg name="agent" default="gcp2" doc="sac_her | sac_her_seq | gcp_final | gcp2 | gcp3 | ..."/>
   <arg name="seed" default="0" doc="seed of the run; its stream of training episodes is the agent's, handed to sim_node with each reset (draw_state), so a resumed agent draws on where it stopped"/>
@@ -32,15 +33,28 @@
   <arg name="sim_time" default="true" doc="sim_node publishes the simulated time on /clock and every node stamps with it (/use_sim_time); false: wall time, no /clock"/>
   <arg name="frame_id" default="map" doc="fixed frame of the map, plans and goals (REP 105)"/>
   <arg name="child_frame_id" default="base_link" doc="the agent's frame (tf frame_id -> child_frame_id)"/>
+  <arg name="ns" default="" doc="namespace of the whole graph: its topics, services, /clock and /tf (two graphs, say two seeds, share a master side by side)"/>
   <param name="/use_sim_time" value="$(arg sim_time)"/>
+  <!-- relative paths from where roslaunch was started (its nodes run in ~/.ros) -->
+  <arg name="here" value="$(optenv PWD .)/"/>
+  <arg name="out_path" value="$(eval arg('out') if arg('out').startswith('/') else arg('here') + arg('out'))"/>
+  <arg name="config_path" value="$(eval arg('config') if arg('config') in ('none', '') or arg('config').startswith('/') else arg('here') + arg('config'))"/>
+  <arg name="params_path" value="$(eval arg('params') if arg('params') == 'none' or arg('params').startswith('/') else arg('here') + arg('params'))"/>
+  <arg name="bag_path" value="$(eval arg('out_path') + '/train.bag' if arg('bag') == 'auto' else arg('bag') if arg('bag').startswith('/') else arg('here') + arg('bag'))"/>
 
-  <node pkg="gcp_planner" type="planner_node" name="planner" output="log">
+  <group ns="$(eval arg('ns') or '/')">
+  <!-- a namespaced graph keeps its clock and transforms to itself -->
+  <remap if="$(eval arg('ns') != '')" from="/clock" to="clock"/>
+  <remap if="$(eval arg('ns') != '')" from="/tf" to="tf"/>
+  <node pkg="gcp_planner" type="planner_node" name="planner" output="screen" required="$(arg required)">
     <param name="env" value="$(arg env)"/>
+    <param if="$(eval arg('config_path') != 'none')" name="config" value="$(arg config_path)"/>
     <param if="$(eval arg('planner_type') != 'yaml')" name="planner_type" value="$(arg planner_type)"/>
     <param name="frame_id" value="$(arg frame_id)"/>
   </node>
-  <node pkg="gcp_sim" type="sim_node" name="sim" output="log">
+  <node pkg="gcp_sim" type="sim_node" name="sim" output="screen" required="$(arg required)">
     <param name="env" value="$(arg env)"/>
+    <param if="$(eval arg('config_path') != 'none')" name="config" value="$(arg config_path)"/>
     <param name="mode" value="lockstep"/>
     <param name="frame_id" value="$(arg frame_id)"/>
     <param name="child_frame_id" value="$(arg child_frame_id)"/>
@@ -49,15 +63,15 @@
   </node>
   <node pkg="gcp_agent" type="agent_node" name="agent" output="screen" required="$(arg required)" respawn="$(arg respawn)" respawn_delay="1">
     <param name="mode" value="train"/>
-    <param name="out" value="$(arg out)"/>
+    <param name="out" value="$(arg out_path)"/>
     <param name="env" value="$(arg env)"/>
     <param name="agent" value="$(arg agent)"/>
     <param name="seed" value="$(arg seed)"/>
     <param if="$(eval arg('steps') != 'yaml')" name="steps" value="$(arg steps)"/>
     <param if="$(eval arg('random_steps') != 'yaml')" name="random_steps" value="$(arg random_steps)"/>
     <param if="$(eval arg('eval_every') != 'yaml')" name="eval_every" value="$(arg eval_every)"/>
-    <param if="$(eval arg('config') != 'none')" name="config" value="$(arg config)"/>
-    <rosparam if="$(eval arg('params') != 'none')" command="load" file="$(arg params)"/>
+    <param if="$(eval arg('config_path') != 'none')" name="config" value="$(arg config_path)"/>
+    <rosparam if="$(eval arg('params_path') != 'none')" command="load" file="$(arg params_path)"/>
     <param name="planner" value="$(arg planner)"/>
     <param if="$(eval arg('planner_type') != 'yaml')" name="planner_type" value="$(arg planner_type)"/>
     <param name="transitions" value="$(arg transitions)"/>
@@ -66,6 +80,7 @@
     <param name="listeners" value="$(arg listeners)"/>
     <param name="linger" value="$(eval not arg('required'))"/>
   </node>
-  <node if="$(arg record)" pkg="gcp_launch" type="record_bag" name="record" args="$(eval (arg('out') + '/train.bag' if arg('bag') == 'auto' else arg('bag')) + ' ' + arg('record_topics'))"/>
+  <node if="$(arg record)" pkg="gcp_launch" type="record_bag" name="record" args="$(arg bag_path) $(arg record_topics)"/>
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(find gcp_launch)/rviz/gcp.rviz"/>
+  </group>
 </launch>

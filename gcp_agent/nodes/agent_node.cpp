@@ -162,6 +162,9 @@ void execute(ros::NodeHandle& nh, ros::NodeHandle& pnh, const std::string& plann
   if (!std::filesystem::exists(std::filesystem::path(run) / "config.yaml"))
     throw core::UsageError(run + " has no config.yaml; is it a gcp_train run folder?");
   core::TrainConfig probe = core::TrainConfig::fromYaml(core::loadYamlFile(run + "/config.yaml"));
+  const std::string env = core::strictParam<std::string>(pnh, "env", "");  // optional: the run's config.yaml names it
+  if (!env.empty() && env != probe.env)
+    throw core::UsageError("~env is " + env + " but the run " + run + " was trained on " + probe.env + ": leave env out (the run's config.yaml names it)");
   core::selectPlanner(probe.env_config, planner_type);
   const Patience wait = patience(pnh);
   core::LoadedRun loaded = core::loadRun(run, "latest", planner_type, remotePlanner(nh, planner, probe, wait));

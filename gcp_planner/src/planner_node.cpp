@@ -1,6 +1,8 @@
 
 // planner_node: the planner of an environment of gcp_core behind two services.
 //   ~env (string, default dubins_hallway): environment whose YAML names the planner and the map
+//   ~config (string): overrides file whose env_config changes the environment (gcp_train --config's)
+//   ~run (string): a run folder: the environment its config.yaml holds (~env, if given, must match)
 //   ~planner_type (string, default ""): graph | line | ompl instead of the YAML's planner.type
 //   ~frame_id (string, default map): frame of the published plan (REP 105)
 // Services: plan_path (gcp_msgs/PlanPath), next_goals (gcp_msgs/NextGoals, one call per batch).
@@ -14,6 +16,7 @@
 #include <cmath>
 
 #include "gcp_core/env/registry.h"
+#include "gcp_core/train/train_config.h"
 #include "gcp_core/util/strict_param.h"
 
 namespace gcp::planner {
@@ -22,9 +25,12 @@ namespace gcp::planner {
 class PlannerRos {
  public:
   PlannerRos(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
-    env_name_ = core::strictParam<std::string>(pnh, "env", "dubins_hallway");
+    const std::string run = core::strictParam<std::string>(pnh, "run", "");
+    const std::string env = core::strictParam<std::string>(pnh, "env", run.empty() ? "dubins_hallway" : "");
+    const std::string config = core::strictParam<std::string>(pnh, "config", "");
     frame_ = core::strictParam<std::string>(pnh, "frame_id", "map");
-    YAML::Node cfg = core::loadEnvConfig(env_name_);
+    YAML::Node cfg = core::environmentOf(env, config, run);
+    env_name_ = cfg["name"].as<std::string>();
     const std::string type = core::strictParam<std::string>(pnh, "planner_type", "");
     core::selectPlanner(cfg, type);
     env_ = core::makeEnv(cfg);

@@ -1,5 +1,7 @@
 // sim_node: an environment of gcp_core behind topics.
 //   ~env (string, dubins_hallway)   environment by name
+//   ~config (string)                overrides file whose env_config changes the environment (gcp_train --config's)
+//   ~run (string)                   a run folder: the environment its config.yaml holds (~env, if given, must match)
 //   ~mode (string, lockstep)        lockstep: each valid action is answered by exactly one state;
 //                                   realtime: steps at ~rate Hz with the latest action, from an episode's first
 //                                   action to its end (a step that comes before the agent's next action holds the
@@ -31,6 +33,7 @@
 
 #include "gcp_core/env/grid_map.h"
 #include "gcp_core/env/registry.h"
+#include "gcp_core/train/train_config.h"
 #include "gcp_core/util/run_rngs.h"
 #include "gcp_core/util/strict_param.h"
 
@@ -40,7 +43,9 @@ namespace gcp::sim {
 class SimRos {
  public:
   SimRos(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
-    const std::string env_name = core::strictParam<std::string>(pnh, "env", "dubins_hallway");
+    const std::string run = core::strictParam<std::string>(pnh, "run", "");
+    const std::string env_name = core::strictParam<std::string>(pnh, "env", run.empty() ? "dubins_hallway" : "");
+    const std::string config = core::strictParam<std::string>(pnh, "config", "");
     const std::string mode = core::strictParam<std::string>(pnh, "mode", "lockstep");
     frame_ = core::strictParam<std::string>(pnh, "frame_id", "map");
     child_frame_ = core::strictParam<std::string>(pnh, "child_frame_id", "base_link");
@@ -53,7 +58,7 @@ class SimRos {
     if (seed < 0) throw core::UsageError("~seed must be >= 0");
     if (!(speed > 0) || !std::isfinite(speed)) throw core::UsageError("~speed must be a positive number (1: real time)");
     realtime_ = mode == "realtime";
-    env_ = core::makeEnv(core::loadEnvConfig(env_name));
+    env_ = core::makeEnv(core::environmentOf(env_name, config, run));
     dt_ = core::strictParam(pnh, "dt", env_->stepSeconds());
     if (!(dt_ > 0)) throw core::UsageError("~dt must be positive");
     const double rate = core::strictParam(pnh, "rate", speed / env_->stepSeconds());
@@ -74,8 +79,8 @@ class SimRos {
     action_sub_ = nh.subscribe("action", 10, &SimRos::onAction, this, ros::TransportHints().tcpNoDelay());
     reset_srv_ = nh.advertiseService("reset", &SimRos::onReset, this);
     if (realtime_) timer_ = nh.createWallTimer(ros::WallDuration(1.0 / rate), [this](const ros::WallTimerEvent&) { tick(); });
-    if (realtime_) ROS_INFO("sim_node: %s in realtime mode, %.4g steps/s (%.4g x real time)", env_name.c_str(), rate, rate * dt_);
-    else ROS_INFO("sim_node: %s in lockstep mode (call reset to start an episode)", env_name.c_str());
+    if (realtime_) ROS_INFO("sim_node: %s in realtime mode, %.4g steps/s (%.4g x real time)", env_->name().c_str(), rate, rate * dt_);
+    else ROS_INFO("sim_node: %s in lockstep mode (call reset to start an episode)", env_->name().c_str());
   }
 
  private:

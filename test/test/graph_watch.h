@@ -77,6 +77,14 @@ class GraphWatch {
     for (const auto& kv : states_) n += kv.first.second > 0;
     return n;
   }
+  ros::WallTime firstState() {
+    std::lock_guard<std::mutex> l(m_);
+    return first_state_;
+  }
+  ros::WallTime lastState() {
+    std::lock_guard<std::mutex> l(m_);
+    return last_state_;
+  }
   /// Wall seconds from the first state received to the last.
   double stateSpan() {
     std::lock_guard<std::mutex> l(m_);

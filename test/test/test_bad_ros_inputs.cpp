@@ -14,6 +14,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -216,7 +217,7 @@ TEST(BadRosInputs, BadPlanRequestsAreRefusedWithAMessage) {
 
 TEST(BadRosInputs, NodesStartedWithBadParametersStopWithExitCode2AndSayWhich) {
   const std::string run = std::filesystem::temp_directory_path() / ("gcp_bad_params_" + std::to_string(::getpid()));
-  const std::vector<std::tuple<std::string, std::string, std::string>> cases{
+  std::vector<std::tuple<std::string, std::string, std::string>> cases{
       {"gcp_sim sim_node", "_seed:=abc", "~seed has the wrong type"},
       {"gcp_sim sim_node", "_seed:=-1", "~seed must be >= 0"},
       {"gcp_sim sim_node", "_rate:=fast", "~rate has the wrong type"},
@@ -250,6 +251,16 @@ TEST(BadRosInputs, NodesStartedWithBadParametersStopWithExitCode2AndSayWhich) {
       {"gcp_agent agent_node", "_mode:=execute _run:=/nonexistent", "/nonexistent has no config.yaml"},
       {"gcp_agent agent_node", "_mode:=execute _run:=5", "~run has the wrong type"},
   };
+  if (const char* trained = std::getenv("GCP_TEST_RUN")) {  // a Dubins run (scripts/test trains it): nodes serving it
+    const std::string r(trained);
+    cases.insert(cases.end(), {
+        {"gcp_agent agent_node", "_mode:=execute _run:=" + r + " _env:=snake_maze5", "was trained on dubins_hallway"},
+        {"gcp_sim sim_node", "_run:=" + r + " _env:=snake_maze5", "was trained on dubins_hallway, not snake_maze5"},
+        {"gcp_planner planner_node", "_run:=" + r + " _env:=gc_cartpole", "was trained on dubins_hallway, not gc_cartpole"},
+    });
+  }
+  cases.push_back({"gcp_sim sim_node", "_run:=/nonexistent", "/nonexistent/config.yaml not found"});
+  cases.push_back({"gcp_sim sim_node", "_config:=/nonexistent.yaml", "cannot read YAML file /nonexistent.yaml"});
   for (const auto& [node, params, expect] : cases) {
     const auto [code, out] = startNode(node, params);
     const bool said = out.find(expect) != std::string::npos;

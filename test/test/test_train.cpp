@@ -22,6 +22,7 @@
 #include "gcp_core/util/files.h"
 #include "gcp_core/util/yaml_util.h"
 #include "graph_watch.h"
+#include "reference_run.h"
 
 using namespace gcp;
 namespace fs = std::filesystem;
@@ -82,17 +83,7 @@ TEST(Train, TheRosRunIsGcpTrainsRunAndItsBagHoldsEverySwitch) {
   // what the agent got by <rosparam command="load">, as config.yaml overrides
   const YAML::Node loaded = core::loadYamlFile(param("params"));
   for (const auto& kv : loaded) over[kv.first.as<std::string>()] = YAML::Clone(kv.second);
-  const fs::path ref = fs::path(out.string() + "_gcp_train");
-  fs::remove_all(ref);
-  std::ostringstream log;
-  core::RunOptions opt;
-  opt.transitions = true;
-  core::Trainer(core::TrainConfig::resolve(param("env"), param("agent"), over)).run(ref.string(), log, opt);
-  for (const char* f : {"config.yaml", "transitions.csv", "eval.csv", "checkpoint.bin"}) {
-    const std::string a = gcp::core::readFile(out / f), b = gcp::core::readFile(ref / f);
-    EXPECT_FALSE(a.empty()) << out / f;
-    EXPECT_TRUE(a == b) << f << " differs between the ROS run " << out << " and gcp_train's " << ref;
-  }
+  test::expectGcpTrainsRun(out, param("env"), param("agent"), over);
   const std::string tr = gcp::core::readFile(out / "transitions.csv");
   // one row per stored step: every step taken but the repeats of a stuck car's step (Dubins' absorbing_once)
   const long rows = static_cast<long>(std::count(tr.begin(), tr.end(), '\n')) - 1;

@@ -1,5 +1,6 @@
 #include "gcp_core/train/train_config.h"
 
+#include <fstream>
 #include <functional>
 #include <map>
 #include <optional>
@@ -337,6 +338,22 @@ YAML::Node TrainConfig::toYaml() const {
   for (const auto& p : trainParams()) setAt(n, p.key, p.write(*this));
   n["env_config"] = env_config;
   return n;
+}
+
+YAML::Node environmentOf(const std::string& env, const std::string& config_file, const std::string& run) {
+  if (!run.empty()) {
+    const std::string file = run + "/config.yaml";
+    if (!std::ifstream(file)) throw UsageError(file + " not found: ~run must be a run folder written by gcp_train or train.launch");
+    const TrainConfig cfg = TrainConfig::fromYaml(loadYamlFile(file));
+    if (!env.empty() && env != cfg.env)
+      throw UsageError("the run " + run + " was trained on " + cfg.env + ", not " + env + ": leave env out (the run's config.yaml names it)");
+    return cfg.env_config;
+  }
+  if (env.empty()) throw UsageError("no environment: give ~env (a name) or ~run (a run folder)");
+  if (config_file.empty()) return loadEnvConfig(env);
+  const YAML::Node over = loadYamlFile(config_file);
+  if (!over.IsMap()) throw UsageError("config file " + config_file + " must hold a YAML map");
+  return TrainConfig::resolve(env, "gcp2", over).env_config;
 }
 
 }  // namespace gcp::core

@@ -59,4 +59,10 @@ struct TrainConfig {
   YAML::Node toYaml() const;
 };
 
+/// The environment YAML that a simulator or planner serving a run builds (sim_node, planner_node): the env_config
+/// of `run`'s config.yaml when `run` is given (what the agent trained or executes on, overrides included; `env`,
+/// when also given, must be its name); else `env`'s YAML with the env_config of the overrides file `config_file`
+/// (gcp_train --config's file; empty: none). Throws UsageError naming what is wrong.
+YAML::Node environmentOf(const std::string& env, const std::string& config_file, const std::string& run);
+
 }  // namespace gcp::core
