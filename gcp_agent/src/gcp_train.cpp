@@ -1,5 +1,7 @@
 // gcp_train: one training run in process; writes a run folder (config.yaml, train.csv, eval.csv, checkpoint.bin,
 // best.bin, resume.bin), or continues one (--resume DIR).
+#include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <iostream>
 #include <map>
@@ -28,6 +30,33 @@ int resume(const gcp::agent::Args& args) {
   std::cout << "[gcp_train] done: " << dir << "/eval.csv" << std::endl;
   return 0;
 }
+/// "Defaults for ENV and AGENT:" and one line per hyper-parameter with the value a run would get from the
+/// environment's YAML (what "default: the environment's" means above).
+std::string defaultsText(const std::string& env, const std::string& agent) {
+  using namespace gcp;
+  const YAML::Node resolved = core::TrainConfig::resolve(env, agent, YAML::Node(YAML::NodeType::Map)).toYaml();
+  std::string out = "defaults for --env " + env + " --agent " + agent + " (" + core::configDir() + "/envs/" + env +
+                    ".yaml; --env NAME --help for another):\n";
+  for (const auto& p : core::trainParams()) {
+    if (p.key == "env" || p.key == "agent") continue;
+    YAML::Node v = YAML::Clone(resolved);  // walked with reset(): a yaml-cpp Node's operator= writes into the tree
+    std::string rest = p.key;
+    for (std::size_t dot; v && (dot = rest.find('.')) != std::string::npos; rest = rest.substr(dot + 1)) v.reset(v[rest.substr(0, dot)]);
+    if (!v || !v.IsMap() || !v[rest]) continue;
+    YAML::Emitter e;
+    e << YAML::Flow << v[rest];
+    std::string text = e.c_str();
+    char* end = nullptr;
+    const double x = std::strtod(text.c_str(), &end);
+    if (text.find('.') != std::string::npos && end == text.c_str() + text.size()) {  // a float: its float32 digits as %g
+      char buf[32];
+      std::snprintf(buf, sizeof buf, "%g", x);
+      text = buf;
+    }
+    out += "  --" + p.flag() + std::string(p.flag().size() < 24 ? 24 - p.flag().size() : 1, ' ') + text + "\n";
+  }
+  return out;
+}
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -48,8 +77,8 @@ int main(int argc, char** argv) {
                            "usage: gcp_train --out DIR [--env NAME] [--agent NAME] [--seed N] [--steps N] [--sac-gamma X] [...]\n"
                            "       gcp_train --resume DIR",
                            {{"force", "replace the run already in --out (without it such a folder is refused)"}});
-    if (args.help()) {
-      std::cout << args.usage();
+    if (args.help()) {  // with the defaults that --env (and --agent) give
+      std::cout << args.usage() << defaultsText(args.get("env", "dubins_hallway"), args.get("agent", "gcp2"));
       return 0;
     }
     if (args.has("resume")) return resume(args);

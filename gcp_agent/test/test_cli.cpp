@@ -63,6 +63,21 @@ TEST_F(Tools, TrainRefusesUnknownNamesWithExitCode2) {
   }
 }
 
+TEST_F(Tools, TrainHelpShowsTheDefaultsOfTheEnvironmentGiven) {
+  // "default: the environment's" made concrete: the values a run of that environment would get
+  const Result maze = run(std::string(GCP_TRAIN) + " --env snake_maze5 --help");
+  ASSERT_EQ(maze.code, 0) << maze.out;
+  for (const char* line : {"defaults for --env snake_maze5 --agent gcp2", "  --eval-every              2500\n", "  --steps                   60000\n",
+                           "  --n-step                  5\n", "  --sac-hidden              [512, 512]\n", "  --her-relabel-prob        0.8\n"})
+    EXPECT_NE(maze.out.find(line), std::string::npos) << line << " not in:\n" << maze.out;
+  const Result humanoid = run(std::string(GCP_TRAIN) + " --env gc_humanoid_walk --help");
+  EXPECT_NE(humanoid.out.find("  --random-steps            50000\n"), std::string::npos) << humanoid.out;
+  EXPECT_NE(humanoid.out.find("  --eval-every              50000\n"), std::string::npos) << humanoid.out;
+  const Result dubins = run(std::string(GCP_TRAIN) + " --help");
+  EXPECT_NE(dubins.out.find("  --eval-every              5000\n"), std::string::npos) << dubins.out;
+  EXPECT_EQ(run(std::string(GCP_TRAIN) + " --env nope --help").code, 2);
+}
+
 TEST_F(Tools, TrainWritesTheRunFolder) {
   for (const char* f : {"config.yaml", "train.csv", "eval.csv", "checkpoint.bin", "best.bin"}) EXPECT_TRUE(fs::exists(dir_ / "run" / f)) << f;
   std::ifstream in(dir_ / "run" / "eval.csv");
