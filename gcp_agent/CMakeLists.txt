@@ -5,10 +5,12 @@ find_package(catkin REQUIRED COMPONENTS gcp_core gcp_msgs roscpp visualization_m
 catkin_package(CATKIN_DEPENDS gcp_core gcp_msgs roscpp visualization_msgs)
 include_directories(${catkin_INCLUDE_DIRS})
 
-# the tools' shared command-line code (installed: gcp_train and the others link it)
+find_package(CLI11 REQUIRED)  # Debian libcli11-dev (header-only)
+
+# the tools' shared command-line code on CLI11 (installed: gcp_train and the others link it)
 add_library(gcp_cli src/cli.cpp)
 target_include_directories(gcp_cli PUBLIC src)
-target_link_libraries(gcp_cli PUBLIC ${gcp_core_LIBRARIES} Eigen3::Eigen OpenMP::OpenMP_CXX yaml-cpp)
+target_link_libraries(gcp_cli PUBLIC ${gcp_core_LIBRARIES} Eigen3::Eigen OpenMP::OpenMP_CXX yaml-cpp PRIVATE CLI11::CLI11)
 target_compile_features(gcp_cli PUBLIC cxx_std_17)
 
 foreach(tool gcp_train gcp_eval gcp_bench gcp_probe)
@@ -30,7 +32,7 @@ install(TARGETS gcp_cli gcp_ros_adapters
 
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(${PROJECT_NAME}_cli_tests test/test_cli.cpp test/test_resume.cpp)
-  target_link_libraries(${PROJECT_NAME}_cli_tests gtest_main)
+  target_link_libraries(${PROJECT_NAME}_cli_tests gtest_main yaml-cpp)
   target_compile_definitions(${PROJECT_NAME}_cli_tests PRIVATE GCP_TRAIN="$<TARGET_FILE:gcp_train>" GCP_EVAL="$<TARGET_FILE:gcp_eval>"
                              GCP_PROBE="$<TARGET_FILE:gcp_probe>")
   add_dependencies(${PROJECT_NAME}_cli_tests gcp_train gcp_eval gcp_probe)

@@ -10,4 +10,5 @@
   <depend>gcp_msgs</depend>
   <depend>roscpp</depend>
   <depend>visualization_msgs</depend>
+  <build_depend>libcli11-dev</build_depend>
 </package>

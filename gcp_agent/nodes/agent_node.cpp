@@ -148,6 +148,7 @@ void train(ros::NodeHandle& nh, ros::NodeHandle& pnh, const std::string& planner
   opt.source = &sim;
   opt.observer = &reporter;
   opt.log_prefix = "agent_node";
+  opt.command = "agent_node " + ros::this_node::getName() + " (train.launch; its parameters: rosparam get " + ros::this_node::getName() + ")";
   opt.transitions = core::strictParam(pnh, "transitions", false);
   core::train(cfg, remotePlanner(nh, planner, cfg, wait), run, log, opt);
   reporter.publish(true);

@@ -81,7 +81,7 @@ int main(int argc, char** argv) {
     const core::TrainConfig& cfg = loaded.config;
     const std::string& ckpt = loaded.checkpoint;
     const long step = loaded.step;
-    const bool deterministic = args.has("deterministic");
+    const bool deterministic = args.on("deterministic");
     core::Env& env = *loaded.env;
     const auto cases = args.has("cases") ? core::readCases(args.get("cases"), env) : env.evalCases();
     const int per_case = static_cast<int>(args.getLong("episodes", core::episodesPerCase(cfg, env, deterministic)));

@@ -1,5 +1,6 @@
 // gcp_train: one training run in process; writes a run folder (config.yaml, train.csv, eval.csv, checkpoint.bin,
 // best.bin, resume.bin), or continues one (--resume DIR).
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -13,8 +14,18 @@
 #include "gcp_core/util/yaml_util.h"
 
 namespace {
+/// The command line as typed (words with spaces quoted), for meta.yaml.
+std::string commandLine(int argc, char** argv) {
+  std::string s;
+  for (int i = 0; i < argc; ++i) {
+    const std::string a = argv[i];
+    s += (i ? " " : "") + (a.find(' ') != std::string::npos ? "'" + a + "'" : a);
+  }
+  return s;
+}
+
 /// gcp_train --resume DIR: the run's own configuration, continued from its resume.bin.
-int resume(const gcp::agent::Args& args) {
+int resume(const gcp::agent::Args& args, const std::string& command) {
   using namespace gcp;
   for (const auto& f : args.given())
     if (f != "resume") throw core::UsageError("--resume continues a run as its config.yaml says; drop --" + f);
@@ -26,6 +37,7 @@ int resume(const gcp::agent::Args& args) {
             << cfg.steps << std::endl;
   core::RunOptions opt;
   opt.resume = true;
+  opt.command = command;
   trainer.run(dir, std::cout, opt);
   std::cout << "[gcp_train] done: " << dir << "/eval.csv" << std::endl;
   return 0;
@@ -57,59 +69,93 @@ std::string defaultsText(const std::string& env, const std::string& agent) {
   }
   return out;
 }
+/// The command line: one flag per hyper-parameter of core::trainParams() (--steps, --sac-gamma, ...; the boolean ones
+/// as switches), the run's own flags, and --set.
+gcp::agent::Args parseArgs(int argc, char** argv) {
+  using namespace gcp;
+  // one flag per hyper-parameter of core::trainParams() (--steps, --sac-gamma, --her-mode, ...), beside the run's own
+  std::map<std::string, std::string> flags{{"out", "run folder to write (required unless --resume)"},
+                                           {"resume", "DIR: continue the run in DIR from its resume.bin, as its config.yaml says (no other flag)"},
+                                           {"config", "YAML file of overrides, keys as in config.yaml"},
+                                           {"her", "same as --her-mode"},
+                                           {"planner", core::plannerNames() + " (default: the environment's planner.type)"}};
+  std::map<std::string, std::string> switches{{"force", "replace the run already in --out (without it such a folder is refused)"},
+                                              {"transitions", "also write transitions.csv, every stored step (default false)"}};
+  for (const auto& p : core::trainParams()) {
+    const YAML::Node initial = p.write(core::TrainConfig{});
+    const bool boolean = initial.IsScalar() && (initial.Scalar() == "true" || initial.Scalar() == "false");
+    (boolean ? switches : flags)[p.flag()] =
+        p.doc + (p.key == "env" ? " (default dubins_hallway)" : p.key == "agent" ? " (default gcp2)" : " (config.yaml: " + p.key + ")");
+  }
+  return agent::Args(argc, argv, flags,
+                     "usage: gcp_train --out DIR [--env NAME] [--agent NAME] [--seed N] [--steps N] [--sac-gamma X] [...]\n"
+                     "       gcp_train --resume DIR",
+                     switches,
+                     "any config.yaml key, dotted (sac.gamma=0.98, her.mode=fg_only, env_config.planner.join=nodes); "
+                     "VALUE is YAML; may be given many times, after --config");
+}
+
+/// The config.yaml overrides the command line gives: --config's file, then --set, then the flags, each checked.
+YAML::Node overridesOf(const gcp::agent::Args& args) {
+  using namespace gcp;
+  YAML::Node over = args.has("config") ? core::loadYamlFile(args.get("config")) : YAML::Node(YAML::NodeType::Map);
+  if (!over.IsMap()) throw core::UsageError("--config " + args.get("config") + " must hold a YAML map of overrides (keys as in config.yaml)");
+  if (args.has("her")) over["her"]["mode"] = args.get("her");
+  for (const std::string& kv : args.sets()) {  // --set KEY=VALUE, checked with the rest by TrainConfig::resolve
+    const auto eq = kv.find('=');
+    if (eq == std::string::npos || eq == 0) throw core::UsageError("--set " + kv + ": expected KEY=VALUE (for example --set sac.gamma=0.98)");
+    const std::string key = kv.substr(0, eq);
+    const bool known = key.rfind("env_config.", 0) == 0 || std::any_of(core::trainParams().begin(), core::trainParams().end(),
+                                                                       [&](const core::TrainParam& p) { return p.key == key; });
+    if (!known || key == "env" || key == "agent")
+      throw core::UsageError("--set " + key + ": not a config.yaml key (--help lists them as flags: sac.gamma is --sac-gamma; env_config.* "
+                             "changes the environment's YAML)");
+    try {
+      core::setAt(over, key, YAML::Load(kv.substr(eq + 1)));
+    } catch (const YAML::Exception& e) {
+      throw core::UsageError("--set " + kv + ": the value is not YAML (" + e.what() + ")");
+    }
+  }
+  for (const auto& p : core::trainParams()) {
+    if (!args.has(p.flag()) || p.key == "env" || p.key == "agent") continue;
+    YAML::Node value;
+    core::TrainConfig scratch;
+    try {
+      value = YAML::Load(args.get(p.flag()));
+      p.read(scratch, value);  // the parameter's own check, named by its flag
+    } catch (const YAML::Exception& e) {
+      throw core::UsageError("--" + p.flag() + " " + args.get(p.flag()) + ": not a YAML value (" + e.what() + ")");
+    } catch (const core::UsageError& e) {
+      throw core::UsageError("--" + p.flag() + " " + args.get(p.flag()) + ": " + e.what());
+    }
+    core::setAt(over, p.key, value);
+  }
+  return over;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   gcp::core::keepLargeAllocationsOnTheHeap();
   using namespace gcp;
   return agent::runTool("gcp_train", [&] {
-    // one flag per hyper-parameter of core::trainParams() (--steps, --sac-gamma, --her-mode, ...), beside the run's own
-    std::map<std::string, std::string> flags{{"out", "run folder to write (required unless --resume)"},
-                                             {"resume", "DIR: continue the run in DIR from its resume.bin, as its config.yaml says (no other flag)"},
-                                             {"config", "YAML file of overrides, keys as in config.yaml"},
-                                             {"her", "same as --her-mode"},
-                                             {"transitions", "true: also write transitions.csv, every stored step (default false)"},
-                                             {"planner", core::plannerNames() + " (default: the environment's planner.type)"}};
-    for (const auto& p : core::trainParams())
-      flags[p.flag()] = p.doc + (p.key == "env" ? " (default dubins_hallway)" : p.key == "agent" ? " (default gcp2)"
-                                                                                           : " (config.yaml: " + p.key + "; default: the environment's)");
-    const agent::Args args(argc, argv, flags,
-                           "usage: gcp_train --out DIR [--env NAME] [--agent NAME] [--seed N] [--steps N] [--sac-gamma X] [...]\n"
-                           "       gcp_train --resume DIR",
-                           {{"force", "replace the run already in --out (without it such a folder is refused)"}});
+    const agent::Args args = parseArgs(argc, argv);
     if (args.help()) {  // with the defaults that --env (and --agent) give
       std::cout << args.usage() << defaultsText(args.get("env", "dubins_hallway"), args.get("agent", "gcp2"));
       return 0;
     }
-    if (args.has("resume")) return resume(args);
+    if (args.has("resume")) return resume(args, commandLine(argc, argv));
     if (!args.has("out")) throw core::UsageError("--out DIR is required (the run folder to write)");
-    YAML::Node over = args.has("config") ? core::loadYamlFile(args.get("config")) : YAML::Node(YAML::NodeType::Map);
-    if (!over.IsMap()) throw core::UsageError("--config " + args.get("config") + " must hold a YAML map of overrides (keys as in config.yaml)");
-    if (args.has("her")) over["her"]["mode"] = args.get("her");
-    for (const auto& p : core::trainParams()) {
-      if (!args.has(p.flag()) || p.key == "env" || p.key == "agent") continue;
-      YAML::Node value;
-      core::TrainConfig scratch;
-      try {
-        value = YAML::Load(args.get(p.flag()));
-        p.read(scratch, value);  // the parameter's own check, named by its flag
-      } catch (const YAML::Exception& e) {
-        throw core::UsageError("--" + p.flag() + " " + args.get(p.flag()) + ": not a YAML value (" + e.what() + ")");
-      } catch (const core::UsageError& e) {
-        throw core::UsageError("--" + p.flag() + " " + args.get(p.flag()) + ": " + e.what());
-      }
-      core::setAt(over, p.key, value);
-    }
+    const YAML::Node over = overridesOf(args);
     auto cfg = core::TrainConfig::resolve(args.get("env", "dubins_hallway"), args.get("agent", "gcp2"), over);
     core::selectPlanner(cfg.env_config, args.get("planner", ""));  // recorded in config.yaml with the environment
     core::Trainer trainer(cfg);
     std::cout << "[gcp_train] env " << cfg.env << " | agent " << cfg.agent << " | seed " << cfg.seed << " | steps " << cfg.steps
               << " | out " << args.get("out") << std::endl;
     core::RunOptions opt;
-    const std::string tr = args.get("transitions", "false");
-    if (tr != "true" && tr != "false") throw core::UsageError("--transitions expects true or false, got '" + tr + "'");
-    opt.transitions = tr == "true";
-    opt.overwrite = args.has("force");
+    opt.command = commandLine(argc, argv);
+    opt.transitions = args.on("transitions");
+    opt.overwrite = args.on("force");
     trainer.run(args.get("out"), std::cout, opt);
     std::cout << "[gcp_train] done: " << args.get("out") << "/eval.csv" << std::endl;
     return 0;

@@ -57,15 +57,15 @@ cases:
   - {interface: gcp_train flags, args: "{train} --sac-log-std-min 5 --out {tmp}/o", expect: "sac.log_std_min (5) must be below sac.log_std_max (2)"}
   - {interface: gcp_train flags, args: "{train} --sac-log-std-max .nan --out {tmp}/o", expect: "sac.log_std_max must be in"}
   - {interface: gcp_train flags, args: "{train} --sac-target-entropy-per-dim .inf --out {tmp}/o", expect: "sac.target_entropy_per_dim must be in [-100, 100]"}
-  - {interface: gcp_train flags, args: "{train} --sac-auto-alpha maybe --out {tmp}/o", expect: "expected true or false"}
+  - {interface: gcp_train flags, args: "{train} --sac-auto-alpha maybe --out {tmp}/o", expect: "--sac-auto-alpha expects true or false"}
   - {interface: gcp_train flags, args: "{train} --her-mode sideways --out {tmp}/o", expect: "sideways"}
   - {interface: gcp_train flags, args: "{train} --her-relabel-prob 2 --out {tmp}/o", expect: "her.relabel_prob must be in [0, 1]"}
   - {interface: gcp_train flags, args: "{train} --her-relabel-prob .nan --out {tmp}/o", expect: "her.relabel_prob must be in [0, 1]"}
   - {interface: gcp_train flags, args: "{train} --her-sampling random --out {tmp}/o", expect: "her.sampling must be 'transitions'"}
   - {interface: gcp_train flags, args: "{train} --n-step 0 --out {tmp}/o", expect: "n_step must be from 1"}
   - {interface: gcp_train flags, args: "{train} --n-step 100000 --out {tmp}/o", expect: "n_step must be from 1"}
-  - {interface: gcp_train flags, args: "{train} --goal-deltas 2 --out {tmp}/o", expect: "expected true or false"}
-  - {interface: gcp_train flags, args: "{train} --transitions yes --out {tmp}/o", expect: "--transitions"}
+  - {interface: gcp_train flags, args: "{train} --goal-deltas 2 --out {tmp}/o", expect: "--goal-deltas expects true or false"}
+  - {interface: gcp_train flags, args: "{train} --transitions yes --out {tmp}/o", expect: "--transitions expects true or false"}
   - {interface: gcp_train flags, args: "{train} --out {run}", expect: "already holds a run"}
   - {interface: gcp_train flags, args: "{train} --out /proc/gcp_cannot_write_here", expect: "/proc/gcp_cannot_write_here"}
   - {interface: gcp_train flags, args: "{train} --out {tmp}/file", files: {file: "a file, not a folder"}, expect: "{tmp}/file"}

@@ -2,6 +2,7 @@
 // a valid case file is evaluated and success_rate is the last line.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
+#include <yaml-cpp/yaml.h>
 
 #include <cstdio>
 #include <filesystem>
@@ -10,6 +11,7 @@
 #include <vector>
 #include <sstream>
 
+#include "gcp_core/util/files.h"
 #include "tool_run.h"
 
 namespace fs = std::filesystem;
@@ -78,8 +80,52 @@ TEST_F(Tools, TrainHelpShowsTheDefaultsOfTheEnvironmentGiven) {
   EXPECT_EQ(run(std::string(GCP_TRAIN) + " --env nope --help").code, 2);
 }
 
+TEST_F(Tools, TrainTakesBooleanFlagsAloneOrWithAValue) {
+  const fs::path out = dir_ / "booleans";
+  const Result r = run(std::string(GCP_TRAIN) + " --out " + out.string() +
+                       " --steps 20 --random-steps 20 --eval-every 20 --eval-episodes 1 --goal-deltas=false --her-clip-all --transitions --force false");
+  ASSERT_EQ(r.code, 0) << r.out;
+  const std::string cfg = gcp::core::readFile(out / "config.yaml");
+  EXPECT_NE(cfg.find("goal_deltas: false"), std::string::npos) << cfg;
+  EXPECT_NE(cfg.find("clip_all: true"), std::string::npos) << cfg;
+  EXPECT_TRUE(fs::exists(out / "transitions.csv")) << "--transitions alone is true";
+  const Result again = run(std::string(GCP_TRAIN) + " --out " + out.string() + " --steps 20 --force=false");
+  EXPECT_EQ(again.code, 2) << "--force=false is no --force: the folder is refused\n" << again.out;
+  EXPECT_NE(run(std::string(GCP_TRAIN) + " --out " + out.string() + " --steps").out.find("--steps needs a value"), std::string::npos);
+}
+
+TEST_F(Tools, TrainSetsAnyConfigKeyWithSet) {
+  const fs::path out = dir_ / "set";
+  const Result r = run(std::string(GCP_TRAIN) + " --out " + out.string() + " --steps 20 --random-steps 20 --eval-every 20 --eval-episodes 1" +
+                       " --set sac.gamma=0.97 --set her.mode=fg_only --set env_config.planner.goal_spacing=0.5 --set sac.hidden=[64,64]");
+  ASSERT_EQ(r.code, 0) << r.out;
+  const YAML::Node cfg = YAML::LoadFile((out / "config.yaml").string());
+  EXPECT_FLOAT_EQ(cfg["sac"]["gamma"].as<float>(), 0.97f);
+  EXPECT_EQ(cfg["her"]["mode"].as<std::string>(), "fg_only");
+  EXPECT_DOUBLE_EQ(cfg["env_config"]["planner"]["goal_spacing"].as<double>(), 0.5);
+  EXPECT_EQ(cfg["sac"]["hidden"][1].as<int>(), 64);
+  for (const auto& [args, msg] : std::vector<std::pair<std::string, std::string>>{
+           {"--set sac.gama=0.9", "--set sac.gama: not a config.yaml key"},
+           {"--set sac.gamma=2", "sac.gamma must be in (0, 1)"},
+           {"--set env_config.planner.jion=nodes", "unknown key env_config.planner.jion"},
+           {"--set gamma", "--set gamma: expected KEY=VALUE"}}) {
+    const Result bad = run(std::string(GCP_TRAIN) + " --out " + (dir_ / "set_bad").string() + " " + args);
+    EXPECT_EQ(bad.code, 2) << args;
+    EXPECT_NE(bad.out.find(msg), std::string::npos) << args << ": " << bad.out;
+  }
+}
+
 TEST_F(Tools, TrainWritesTheRunFolder) {
-  for (const char* f : {"config.yaml", "train.csv", "eval.csv", "checkpoint.bin", "best.bin"}) EXPECT_TRUE(fs::exists(dir_ / "run" / f)) << f;
+  for (const char* f : {"config.yaml", "train.csv", "eval.csv", "checkpoint.bin", "best.bin", "meta.yaml"}) EXPECT_TRUE(fs::exists(dir_ / "run" / f)) << f;
+  // what made the run and when
+  const YAML::Node meta = YAML::LoadFile((dir_ / "run" / "meta.yaml").string());
+  EXPECT_FALSE(meta["git"].as<std::string>().empty());
+  EXPECT_EQ(meta["build"]["type"].as<std::string>(), "Release");
+  EXPECT_NE(meta["build"]["flags"].as<std::string>().find("-O3"), std::string::npos);
+  EXPECT_EQ(meta["threads"].as<int>(), 1);
+  ASSERT_EQ(meta["sessions"].size(), 1u);
+  EXPECT_NE(meta["sessions"][0]["command"].as<std::string>().find("gcp_train --agent gcp2 --steps 600"), std::string::npos);
+  EXPECT_EQ(meta["sessions"][0]["end"].as<std::string>().size(), 20u) << "an ISO 8601 UTC time: 2026-12-15T12:00:00Z";
   std::ifstream in(dir_ / "run" / "eval.csv");
   std::string header;
   std::getline(in, header);
@@ -148,7 +194,14 @@ TEST_F(Tools, EvalOfTheLatestAndTheBestCheckpointRepeatsTheRunsOwnEvaluations) {
   }
   Result bad = run(base + " --deterministic=yes");
   EXPECT_EQ(bad.code, 2);
-  EXPECT_NE(bad.out.find("--deterministic is a switch and takes no value"), std::string::npos) << bad.out;
+  EXPECT_NE(bad.out.find("--deterministic expects true or false (--deterministic alone: true), got 'yes'"), std::string::npos) << bad.out;
+  // a boolean flag: alone, =false, or with true/false as the next word
+  const Result off = run(base + " --deterministic=false");
+  ASSERT_EQ(off.code, 0) << off.out;
+  EXPECT_NE(off.out.find("stochastic (sampled actions)"), std::string::npos) << off.out;
+  const Result spaced = run(base + " --deterministic true");
+  ASSERT_EQ(spaced.code, 0) << spaced.out;
+  EXPECT_NE(spaced.out.find("deterministic (tanh of the mean)"), std::string::npos) << spaced.out;
   fs::remove(runs / "best.bin.moved");
   fs::rename(runs / "best.bin", runs / "best.bin.moved");
   bad = run(base + " --checkpoint best");

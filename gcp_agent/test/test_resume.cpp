@@ -2,6 +2,7 @@
 // makes, byte for byte; damaged state files are named and the previous good one is used; a folder that holds a
 // run is not overwritten by accident.
 #include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
 #include <fcntl.h>
 #include <signal.h>
 #include <sys/file.h>
@@ -97,6 +98,12 @@ TEST_F(Resume, KilledTwiceAtRandomPointsAndResumedGivesTheUninterruptedRunByteFo
   ASSERT_EQ(r.code, 0) << r.out;
   EXPECT_NE(r.out.find("resuming " + out.string() + " at step "), std::string::npos) << r.out;
   expectSameRun(dir_ / "full", out);
+  // meta.yaml: one session per process that trained, the killed ones without an end
+  const YAML::Node meta = YAML::LoadFile((out / "meta.yaml").string());
+  ASSERT_EQ(meta["sessions"].size(), 3u);
+  EXPECT_EQ(meta["sessions"][0]["end"].as<std::string>(), "");
+  EXPECT_NE(meta["sessions"][1]["command"].as<std::string>().find("--resume"), std::string::npos);
+  EXPECT_NE(meta["sessions"][2]["end"].as<std::string>(), "");
   const Result again = run(resume);  // nothing left to do
   EXPECT_EQ(again.code, 0) << again.out;
   EXPECT_NE(again.out.find("is complete (12000 steps); nothing to resume"), std::string::npos) << again.out;

@@ -282,7 +282,7 @@ void setAt(YAML::Node& n, const std::string& key, const YAML::Node& value) {
     return;
   }
   YAML::Node sub = n[key.substr(0, dot)];
-  sub[key.substr(dot + 1)] = value;
+  setAt(sub, key.substr(dot + 1), value);  // any depth: env_config.planner.join
 }
 
 TrainConfig TrainConfig::resolve(const std::string& env, const std::string& agent, const YAML::Node& given) {

@@ -8,6 +8,7 @@
 
 #include "gcp_core/env/registry.h"
 #include "gcp_core/train/run_folder.h"
+#include "gcp_core/train/run_meta.h"
 
 namespace gcp::core {
 namespace fs = std::filesystem;
@@ -45,8 +46,6 @@ struct Trainer::Logs {
 void Trainer::run(const std::string& out, std::ostream& log, const RunOptions& options) {
   const fs::path dir(out);
   const RunFolderLock lock(out);
-  log_ = &log;
-  log_prefix_ = options.log_prefix;
   TrainProgress progress;
   EpisodeTally tally;
   std::optional<StateReader> state = openFolder(out, log, options, progress, tally);
@@ -59,6 +58,7 @@ void Trainer::run(const std::string& out, std::ostream& log, const RunOptions& o
     log << "[" << options.log_prefix << "] " << out << " is complete (" << config_.steps << " steps); nothing to resume" << std::endl;
     return;
   }
+  RunMeta meta(dir, options.command, config_.threads, r != nullptr);
   ProgressLine line(log, options.log_prefix, config_.progress_seconds, config_.steps, progress.step);
   LocalStepSource local(*env_);  // env_ holds the rules (goal reached, failure) whichever simulator steps
   EpisodeDriver driver(options.source != nullptr ? *options.source : local, *env_, policy_->planner(), policy_->spec());
@@ -101,10 +101,13 @@ void Trainer::run(const std::string& out, std::ostream& log, const RunOptions& o
   }
   if (config_.steps % config_.eval_every != 0) evaluateAt(config_.steps);
   saveResume(out, progress, tally, logs);  // a resume of a finished run has nothing left to do
+  meta.finish();
 }
 
 std::optional<StateReader> Trainer::openFolder(const std::string& out, std::ostream& log, const RunOptions& options,
                                                TrainProgress& progress, EpisodeTally& tally) {
+  log_ = &log;  // the run's log and prefix, for the steps below and the rest of the run
+  log_prefix_ = options.log_prefix;
   if (options.resume) return restore(out, log, options.log_prefix, progress, tally);
   prepareFolder(out, options.overwrite);
   std::ofstream(fs::path(out) / "config.yaml") << config_.toYaml() << "\n";

@@ -27,7 +27,7 @@ struct TrainParam {
 };
 /// Every hyper-parameter of a run, in config.yaml's order.
 const std::vector<TrainParam>& trainParams();
-/// Put `value` at a dotted key of a map ("sac.gamma" -> n["sac"]["gamma"]).
+/// Put `value` at a dotted key of a map, of any depth ("sac.gamma" -> n["sac"]["gamma"]; env_config.planner.join).
 void setAt(YAML::Node& n, const std::string& key, const YAML::Node& value);
 
 /// Everything one training run depends on; written out fully resolved as config.yaml.

@@ -44,6 +44,8 @@ struct RunOptions {
   bool resume = false;
   /// Start afresh even where the folder already holds a run (without it, or resume, such a folder is refused).
   bool overwrite = false;
+  /// What started this session, for meta.yaml (gcp_train's command line, agent_node's node).
+  std::string command;
 };
 
 /// Format version of resume.bin.
