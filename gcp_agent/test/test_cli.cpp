@@ -129,10 +129,13 @@ TEST_F(Tools, TrainWritesTheRunFolder) {
   std::ifstream in(dir_ / "run" / "eval.csv");
   std::string header;
   std::getline(in, header);
-  EXPECT_EQ(header, "step,success_rate,mean_time_to_goal,mean_return,episodes,deterministic_success_rate");
+  EXPECT_EQ(header, "step,success_rate,mean_time_to_goal,mean_return,episodes,deterministic_success_rate,wall_time");
   std::string row;
   std::getline(in, row);
-  EXPECT_EQ(row.substr(row.rfind(',', row.rfind(',') - 1)).substr(0, 4), ",50,") << row;  // 5 goals x 10 stochastic episodes
+  const std::string kept = gcp::core::withoutWallClock(header + "\n" + row);  // the row less its wall_time
+  const std::string r = kept.substr(kept.find('\n') + 1);
+  EXPECT_EQ(r.substr(r.rfind(',', r.rfind(',') - 1)).substr(0, 4), ",50,") << row;  // 5 goals x 10 stochastic episodes
+  EXPECT_EQ(row.size() - row.rfind(','), 21u) << "wall_time, UTC: " << row;
 }
 
 TEST_F(Tools, EvalRunsACaseFileAndPrintsSuccessRateLast) {

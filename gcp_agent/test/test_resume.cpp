@@ -29,7 +29,7 @@ using gcp::test::Result;
 using gcp::test::run;
 
 /// train.csv without its last column (steps_per_s, wall clock).
-std::string withoutWallClock(const fs::path& p) { return gcp::core::withoutLastColumn(gcp::core::readFile(p)); }
+std::string withoutWallClock(const fs::path& p) { return gcp::core::comparable(p); }
 
 /// A short Dubins run with a small network: 12000 steps, an evaluation (and so a resume state) every 500.
 const std::vector<std::string> kArgs = {"--agent", "gcp2", "--seed", "3", "--steps", "12000", "--random-steps", "300", "--eval-every", "500",
@@ -57,7 +57,7 @@ class Resume : public ::testing::Test {
   /// resume.bin records train.csv's size, which its wall-clock column changes).
   static void expectSameRun(const fs::path& a, const fs::path& b) {
     for (const char* f : {"config.yaml", "eval.csv", "transitions.csv", "checkpoint.bin", "best.bin"})
-      EXPECT_TRUE(gcp::core::readFile(a / f) == gcp::core::readFile(b / f)) << f << " of " << b << " differs from the uninterrupted run's";
+      EXPECT_TRUE(gcp::core::comparable(a / f) == gcp::core::comparable(b / f)) << f << " of " << b << " differs from the uninterrupted run's";
     EXPECT_EQ(withoutWallClock(a / "train.csv"), withoutWallClock(b / "train.csv"));
   }
   static fs::path dir_;

@@ -74,8 +74,8 @@ std::map<std::string, std::string> runHashes(const Case& c) {
   options.transitions = true;
   Trainer(TrainConfig::resolve(c.env, c.agent, over)).run(dir.string(), log, options);
   std::map<std::string, std::string> h;
-  for (const char* f : {"eval.csv", "transitions.csv", "checkpoint.bin", "best.bin", "config.yaml"}) h[f] = fnv1a(gcp::core::readFile(dir / f));
-  h["train.csv"] = fnv1a(withoutLastColumn(gcp::core::readFile(dir / "train.csv")));
+  for (const char* f : {"eval.csv", "transitions.csv", "checkpoint.bin", "best.bin", "config.yaml"}) h[f] = fnv1a(gcp::core::comparable(dir / f));
+  h["train.csv"] = fnv1a(gcp::core::comparable(dir / "train.csv"));
   fs::remove_all(dir);
   return h;
 }

@@ -44,11 +44,11 @@ TEST(Training, SameSeedGivesByteIdenticalEvalCsv) {
     const std::string ea = gcp::core::readFile(a / "eval.csv");
     EXPECT_EQ(ea.rfind("step,success_rate,mean_time_to_goal,mean_return", 0), 0u);
     EXPECT_EQ(std::count(ea.begin(), ea.end(), '\n'), 5);  // header + steps 0, 500, 1000, 1500
-    EXPECT_EQ(ea, gcp::core::readFile(b / "eval.csv")) << agent;
+    EXPECT_EQ(gcp::core::withoutWallClock(ea), gcp::core::comparable(b / "eval.csv")) << agent;
     EXPECT_EQ(gcp::core::readFile(a / "config.yaml"), gcp::core::readFile(b / "config.yaml"));
     EXPECT_EQ(gcp::core::readFile(a / "checkpoint.bin"), gcp::core::readFile(b / "checkpoint.bin"));
     // train.csv agrees except for the wall-clock column
-    const auto strip = gcp::core::withoutLastColumn;
+    const auto strip = gcp::core::withoutWallClock;
     EXPECT_EQ(strip(gcp::core::readFile(a / "train.csv")), strip(gcp::core::readFile(b / "train.csv")));
     EXPECT_NE(strip(gcp::core::readFile(a / "train.csv")), strip(gcp::core::readFile(c / "train.csv")));  // the seed matters
     for (const auto& d : {a, b, c}) fs::remove_all(d);
@@ -65,7 +65,7 @@ TEST(Training, CheckpointReproducesTheLastEvaluation) {
   Trainer fresh(TrainConfig::fromYaml(YAML::LoadFile((d / "config.yaml").string())));
   EXPECT_EQ(loadCheckpoint((d / "checkpoint.bin").string(), fresh.sac()).step, 1500);
   const EvalSummary s = fresh.evaluateNow(1500, false), det = fresh.evaluateNow(1500, true);
-  const std::string eval = gcp::core::readFile(d / "eval.csv");
+  const std::string eval = gcp::core::comparable(d / "eval.csv");  // less wall_time
   const std::string last = eval.substr(eval.rfind("1500,"));
   std::ostringstream expect;
   expect << "1500," << s.success_rate << ",";
@@ -145,7 +145,7 @@ TEST(Training, ExternalStepSourceGivesTheSameRunAndTransitions) {
   EXPECT_LT(rows, 1500);
   EXPECT_GT(rows, 300);
   EXPECT_EQ(ta, gcp::core::readFile(b / "transitions.csv"));
-  EXPECT_EQ(gcp::core::readFile(a / "eval.csv"), gcp::core::readFile(b / "eval.csv"));
+  EXPECT_EQ(gcp::core::comparable(a / "eval.csv"), gcp::core::comparable(b / "eval.csv"));
   EXPECT_EQ(gcp::core::readFile(a / "checkpoint.bin"), gcp::core::readFile(b / "checkpoint.bin"));  // the learner ends in the same state
   EXPECT_EQ(sim.steps, 1500);
   EXPECT_EQ(obs.calls, 1500);
@@ -178,7 +178,7 @@ TEST(Training, EveryEnvironmentTrainsAndEvaluatesTheSameForASeed) {
     Trainer(cfg).run(b.string(), log);
     const std::string ea = gcp::core::readFile(a / "eval.csv");
     EXPECT_EQ(std::count(ea.begin(), ea.end(), '\n'), 4) << env;  // header + steps 0, 200, 400
-    EXPECT_EQ(ea, gcp::core::readFile(b / "eval.csv")) << env;
+    EXPECT_EQ(gcp::core::withoutWallClock(ea), gcp::core::comparable(b / "eval.csv")) << env;
     EXPECT_EQ(gcp::core::readFile(a / "checkpoint.bin"), gcp::core::readFile(b / "checkpoint.bin")) << env;
     if (std::string(env) == "gc_humanoid_walk") {
       // an untrained humanoid falls in every evaluation episode: each return holds the fall reward

@@ -44,10 +44,9 @@ TEST(ResumeRos, AKilledAgentResumesIntoTheUninterruptedRun) {
   opt.transitions = true;
   gcp::core::Trainer(gcp::core::TrainConfig::resolve("dubins_hallway", "gcp2", over)).run(ref.string(), log, opt);
   for (const char* f : {"config.yaml", "eval.csv", "transitions.csv", "checkpoint.bin", "best.bin"}) {
-    const std::string a = gcp::core::readFile(fs::path(out) / f), b = gcp::core::readFile(ref / f);
+    const std::string a = gcp::core::comparable(fs::path(out) / f), b = gcp::core::comparable(ref / f);
     EXPECT_FALSE(a.empty()) << out << "/" << f;
     EXPECT_TRUE(a == b) << f << " differs between the resumed ROS run " << out << " and gcp_train's " << ref;
   }
-  EXPECT_EQ(gcp::core::withoutLastColumn(gcp::core::readFile(fs::path(out) / "train.csv")),
-            gcp::core::withoutLastColumn(gcp::core::readFile(ref / "train.csv")));
+  EXPECT_EQ(gcp::core::comparable(fs::path(out) / "train.csv"), gcp::core::comparable(ref / "train.csv"));
 }

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "gcp_core/train/run_folder.h"
+#include "gcp_core/train/run_meta.h"
 
 namespace gcp::core {
 namespace fs = std::filesystem;
@@ -81,9 +82,9 @@ TrainCsv::TrainCsv(const fs::path& path, StateReader* resume) {
   // her_replanned: share of sampled transitions whose bg' the planner recomputed; her_bg_behind: share of those whose
   // bg' lies behind the agent's motion, more than 120 degrees from it (goalBehind: a goal a car must turn round
   // for); planner_refusals: queries the planner refused (HER samples dropped, training episodes ended or redrawn);
-  // steps_per_s last (wall clock)
+  // steps_per_s and wall_time (UTC) last: the wall clock's, which no two runs share
   f_.create(path, "step,episodes,episode_return,success,episode_length,goal_switches,critic_loss,actor_loss,alpha,entropy,q_mean,"
-                 "her_replanned,her_bg_behind,planner_refusals,steps_per_s");
+                 "her_replanned,her_bg_behind,planner_refusals,steps_per_s,wall_time");
 }
 
 void TrainCsv::save(StateWriter& w) {
@@ -120,7 +121,7 @@ void TrainCsv::row(long step, double steps_per_s) {
   f_.out() << step << "," << w_.episodes << "," << num(w_.ret / e) << "," << num(w_.success / e) << "," << num(w_.len / e) << ","
      << num(w_.switches / e) << "," << num(w_.critic / u) << "," << num(w_.actor / u) << "," << num(w_.alpha / u) << ","
      << num(w_.entropy / u) << "," << num(w_.q / u) << "," << num(static_cast<double>(w_.replanned) / std::max(1L, w_.sampled)) << ","
-     << num(static_cast<double>(w_.behind) / std::max(1L, w_.replanned)) << "," << w_.refusals << "," << num(steps_per_s) << "\n";
+     << num(static_cast<double>(w_.behind) / std::max(1L, w_.replanned)) << "," << w_.refusals << "," << num(steps_per_s) << "," << utcNow() << "\n";
   f_.out().flush();
   w_ = Window{};
 }
@@ -133,8 +134,9 @@ EvalLog::EvalLog(const fs::path& out, std::string env, std::string agent, StateR
     return;
   }
   // success_rate (and time to goal, return): the stochastic policy, eval_episodes per case (the paper's
-  // protocol); deterministic_success_rate: tanh of the mean, once per case where the environment is deterministic
-  f_.create(out / "eval.csv", "step,success_rate,mean_time_to_goal,mean_return,episodes,deterministic_success_rate");
+  // protocol); deterministic_success_rate: tanh of the mean, once per case where the environment is deterministic;
+  // wall_time: when the row was written (UTC)
+  f_.create(out / "eval.csv", "step,success_rate,mean_time_to_goal,mean_return,episodes,deterministic_success_rate,wall_time");
 }
 
 void EvalLog::save(StateWriter& w) {
@@ -144,7 +146,7 @@ void EvalLog::save(StateWriter& w) {
 
 double EvalLog::record(long step, const EvalSummary& s, const EvalSummary& d, const Sac& sac) {
   f_.out() << step << "," << num(s.success_rate) << "," << num(s.mean_time_to_goal) << "," << num(s.mean_return) << "," << s.episodes << ","
-     << num(d.success_rate) << "\n";
+     << num(d.success_rate) << "," << utcNow() << "\n";
   f_.out().flush();
   const CheckpointInfo info{step, env_, agent_};
   saveCheckpoint(ckpt_, sac, info);
