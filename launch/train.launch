@@ -46,15 +46,19 @@
   <!-- a namespaced graph keeps its clock and transforms to itself -->
   <remap if="$(eval arg('ns') != '')" from="/clock" to="clock"/>
   <remap if="$(eval arg('ns') != '')" from="/tf" to="tf"/>
+  <!-- resume:=true: sim and planner build the environment the run's config.yaml holds -->
+  <arg name="from_run" value="$(eval str(arg('resume')).lower() == 'true')"/>
   <node pkg="gcp_planner" type="planner_node" name="planner" output="screen" required="$(arg required)">
-    <param name="env" value="$(arg env)"/>
-    <param if="$(eval arg('config_path') != 'none')" name="config" value="$(arg config_path)"/>
+    <param if="$(arg from_run)" name="run" value="$(arg out_path)"/>
+    <param unless="$(arg from_run)" name="env" value="$(arg env)"/>
+    <param if="$(eval arg('config_path') != 'none' and not arg('from_run'))" name="config" value="$(arg config_path)"/>
     <param if="$(eval arg('planner_type') != 'yaml')" name="planner_type" value="$(arg planner_type)"/>
     <param name="frame_id" value="$(arg frame_id)"/>
   </node>
   <node pkg="gcp_sim" type="sim_node" name="sim" output="screen" required="$(arg required)">
-    <param name="env" value="$(arg env)"/>
-    <param if="$(eval arg('config_path') != 'none')" name="config" value="$(arg config_path)"/>
+    <param if="$(arg from_run)" name="run" value="$(arg out_path)"/>
+    <param unless="$(arg from_run)" name="env" value="$(arg env)"/>
+    <param if="$(eval arg('config_path') != 'none' and not arg('from_run'))" name="config" value="$(arg config_path)"/>
     <param name="mode" value="lockstep"/>
     <param name="frame_id" value="$(arg frame_id)"/>
     <param name="child_frame_id" value="$(arg child_frame_id)"/>
