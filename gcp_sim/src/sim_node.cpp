@@ -16,8 +16,8 @@
 //   ~publish_clock (bool, true)     publish the simulated time on /clock (the launch files set /use_sim_time with it)
 // Topics: state (gcp_msgs/State, out), action (gcp_msgs/Action, in), /clock, tf map -> base_link, map
 // (nav_msgs/OccupancyGrid, latched: the walls of grid-map environments), markers (visualization_msgs/MarkerArray:
-// the final goal, and the agent as an arrow in its own frame). Service: reset (gcp_msgs/Reset). Time advances by dt with every step and every reset, so no two
-// transforms of base_link share a stamp.
+// the final goal, and the agent as an arrow in its own frame). Service: reset (gcp_msgs/Reset). Time advances by dt
+// with every step and every reset, so no two transforms of base_link share a stamp.
 #include <gcp_msgs/Action.h>
 #include <gcp_msgs/Reset.h>
 #include <gcp_msgs/State.h>
