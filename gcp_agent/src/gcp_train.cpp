@@ -46,17 +46,13 @@ int resume(const gcp::agent::Args& args, const std::string& command) {
 /// environment's YAML (what "default: the environment's" means above).
 std::string defaultsText(const std::string& env, const std::string& agent) {
   using namespace gcp;
-  const YAML::Node resolved = core::TrainConfig::resolve(env, agent, YAML::Node(YAML::NodeType::Map)).toYaml();
+  const core::TrainConfig resolved = core::TrainConfig::resolve(env, agent, YAML::Node(YAML::NodeType::Map));
   std::string out = "defaults for --env " + env + " --agent " + agent + " (" + core::configDir() + "/envs/" + env +
                     ".yaml; --env NAME --help for another):\n";
   for (const auto& p : core::trainParams()) {
     if (p.key == "env" || p.key == "agent") continue;
-    YAML::Node v = YAML::Clone(resolved);  // walked with reset(): a yaml-cpp Node's operator= writes into the tree
-    std::string rest = p.key;
-    for (std::size_t dot; v && (dot = rest.find('.')) != std::string::npos; rest = rest.substr(dot + 1)) v.reset(v[rest.substr(0, dot)]);
-    if (!v || !v.IsMap() || !v[rest]) continue;
     YAML::Emitter e;
-    e << YAML::Flow << v[rest];
+    e << YAML::Flow << p.write(resolved);  // the value config.yaml would hold
     std::string text = e.c_str();
     char* end = nullptr;
     const double x = std::strtod(text.c_str(), &end);
