@@ -66,7 +66,7 @@ double trainSeconds(const std::string& env, const std::string& agent, long steps
   over["random_steps"] = random_steps;
   over["eval_every"] = steps;
   over["threads"] = threads;
-  over["progress_seconds"] = 1e9;
+  over["progress_seconds"] = 86400;  // no progress line within a benchmark run (the largest period allowed)
   const auto cfg = core::TrainConfig::resolve(env, agent, over);
   core::Trainer t(cfg);
   const auto dir = std::filesystem::temp_directory_path() / ("gcp_bench_" + std::to_string(::getpid()));

@@ -58,16 +58,18 @@ const Case kCases[] = {{"dubins_hallway", "gcp2"},  {"dubins_hallway", "gcp3"}, 
                        {"gc_humanoid_walk", "gcp2"}};
 
 /// file name -> hash for one short run of `c`.
-std::map<std::string, std::string> runHashes(const Case& c) {
+std::map<std::string, std::string> runHashes(const Case& c, int threads = 1, std::vector<int> hidden = {32, 32}) {
   YAML::Node over;
+  over["threads"] = threads;
   over["seed"] = 7;
   over["steps"] = 400;
   over["random_steps"] = 200;
   over["eval_every"] = 200;
   over["eval_episodes"] = 2;
-  over["sac"]["hidden"] = std::vector<int>{32, 32};
+  over["sac"]["hidden"] = hidden;
   over["sac"]["batch_size"] = 32;
-  const fs::path dir = fs::temp_directory_path() / ("gcp_golden_" + std::string(c.env) + "_" + c.agent + "_" + std::to_string(::getpid()));
+  const fs::path dir = fs::temp_directory_path() / ("gcp_golden_" + std::string(c.env) + "_" + c.agent + "_" + std::to_string(threads) + "_" +
+                                                 std::to_string(::getpid()));
   fs::remove_all(dir);
   std::ostringstream log;
   RunOptions options;
@@ -105,4 +107,16 @@ TEST(Golden, ShortRunsOfEveryAgentFamilyMatchTheirRecordedHashes) {
       const std::string key = std::string(c.env) + " " + c.agent + " " + file;
       EXPECT_EQ(hash, want[key]) << key << " differs from the recorded run";
     }
+}
+
+// Two threads split an update into two lanes (the twin critics, a layer's two gradient products, halves of the
+// optimiser step); each lane computes what the serial update does, so the run is the same bytes.
+TEST(Golden, TwoThreadsGiveTheBytesOfOne) {
+  for (const Case& c : {Case{"dubins_hallway", "gcp2"}, Case{"gc_humanoid_walk", "gcp2"}}) {
+    const auto one = runHashes(c, 1, {64, 64}), two = runHashes(c, 2, {64, 64});
+    for (const auto& [file, hash] : one)
+      if (file != "config.yaml") {
+        EXPECT_EQ(two.at(file), hash) << c.env << " " << file << " differs between 1 and 2 threads";
+      }
+  }
 }

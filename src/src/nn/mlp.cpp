@@ -1,5 +1,8 @@
 #include "gcp_core/nn/mlp.h"
 
+#include "gcp_core/util/lanes.h"
+
+#include <algorithm>
 #include <cmath>
 #include <istream>
 #include <ostream>
@@ -51,36 +54,44 @@ Mlp::Mlp(int in, const std::vector<int>& hidden, int out, Rng& rng) {
     l.gb = Vector::Zero(l.b.size());
     layers_.push_back(std::move(l));
   }
-  acts_.resize(layers_.size() + 1);
 }
 
-const Matrix& Mlp::forward(const Matrix& x) {
-  acts_[0] = x;
+const Matrix& Mlp::forward(const Matrix& x, MlpCache& c) const {
+  c.acts.resize(layers_.size() + 1);
+  c.acts[0] = x;
   for (std::size_t i = 0; i < layers_.size(); ++i) {
-    Matrix& y = acts_[i + 1];
+    Matrix& y = c.acts[i + 1];
     y.resize(layers_[i].w.rows(), x.cols());
-    y.noalias() = layers_[i].w * acts_[i];
+    y.noalias() = layers_[i].w * c.acts[i];
     y.colwise() += layers_[i].b;
     if (i + 1 < layers_.size()) y = y.cwiseMax(0.0f);
   }
-  return acts_.back();
+  return c.acts.back();
 }
 
-void Mlp::backward(const Matrix& dout, Matrix* dx, bool accumulate) {
-  delta_ = dout;
+void Mlp::backward(const Matrix& dout, Matrix* dx, bool accumulate, MlpCache& c) {
+  c.delta = dout;
   for (std::size_t i = layers_.size(); i-- > 0;) {
     Linear& l = layers_[i];
-    if (accumulate) {
-      l.gw.noalias() += delta_ * acts_[i].transpose();
-      l.gb += delta_.rowwise().sum();
-    }
-    if (i == 0 && dx == nullptr) break;
-    delta_next_.resize(l.w.cols(), delta_.cols());
-    delta_next_.noalias() = l.w.transpose() * delta_;
-    if (i > 0) delta_next_ = (acts_[i].array() > 0.0f).select(delta_next_, 0.0f);
-    std::swap(delta_, delta_next_);
+    const bool down = i > 0 || dx != nullptr;
+    // the layer's weight gradient and the gradient it passes down read the same delta: two lanes
+    inTwoLanes(
+        accumulate && down && twoLanes(),
+        [&] {
+          if (!accumulate) return;
+          l.gw.noalias() += c.delta * c.acts[i].transpose();
+          l.gb += c.delta.rowwise().sum();
+        },
+        [&] {
+          if (!down) return;
+          c.delta_next.resize(l.w.cols(), c.delta.cols());
+          c.delta_next.noalias() = l.w.transpose() * c.delta;
+          if (i > 0) c.delta_next = (c.acts[i].array() > 0.0f).select(c.delta_next, 0.0f);
+        });
+    if (!down) break;
+    std::swap(c.delta, c.delta_next);
   }
-  if (dx != nullptr) *dx = delta_;
+  if (dx != nullptr) *dx = c.delta;
 }
 
 void Mlp::zeroGrad() {
@@ -144,6 +155,27 @@ Adam::Adam(const Mlp& net, float lr, float beta1, float beta2, float eps) : lr_(
   }
 }
 
+namespace {
+using Flat = Eigen::Map<Eigen::ArrayXf>;
+using ConstFlat = Eigen::Map<const Eigen::ArrayXf>;
+
+/// Adam on elements [from, to) of one parameter array: the three passes of the textbook update, over a
+/// block small enough to stay in cache between them. The same expressions as over the whole array, with block
+/// bounds on whole packets, so each element's arithmetic is unchanged.
+void adamBlock(float* p, float* m, float* v, const float* g, Eigen::Index from, Eigen::Index to, float beta1, float beta2,
+               float step, float eps) {
+  constexpr Eigen::Index kBlock = 4096;  // floats: 16 KiB per array
+  for (Eigen::Index k = from; k < to; k += kBlock) {
+    const Eigen::Index n = std::min(kBlock, to - k);
+    Flat mk(m + k, n), vk(v + k, n), pk(p + k, n);
+    const ConstFlat gk(g + k, n);
+    mk = beta1 * mk + (1.0f - beta1) * gk;
+    vk = beta2 * vk + (1.0f - beta2) * gk.square();
+    pk -= step * mk / (vk.sqrt() + eps);
+  }
+}
+}  // namespace
+
 void Adam::step(Mlp& net) {
   ++t_;
   const float c1 = 1.0f - std::pow(beta1_, static_cast<float>(t_));
@@ -151,14 +183,18 @@ void Adam::step(Mlp& net) {
   const float step = lr_ * std::sqrt(c2) / c1;
   const float eps = eps_ * std::sqrt(c2);  // same update as lr * mhat / (sqrt(vhat) + eps)
   auto& layers = net.layers();
-  for (std::size_t i = 0; i < layers.size(); ++i) {
-    mw_[i] = beta1_ * mw_[i] + (1.0f - beta1_) * layers[i].gw;
-    vw_[i] = beta2_ * vw_[i] + (1.0f - beta2_) * layers[i].gw.cwiseAbs2();
-    layers[i].w.array() -= step * mw_[i].array() / (vw_[i].array().sqrt() + eps);
-    mb_[i] = beta1_ * mb_[i] + (1.0f - beta1_) * layers[i].gb;
-    vb_[i] = beta2_ * vb_[i] + (1.0f - beta2_) * layers[i].gb.cwiseAbs2();
-    layers[i].b.array() -= step * mb_[i].array() / (vb_[i].array().sqrt() + eps);
-  }
+  // each weight matrix in two halves, split on a 64-byte boundary, one per lane; the biases in the first
+  auto half = [&](int lane) {
+    for (std::size_t i = 0; i < layers.size(); ++i) {
+      Linear& l = layers[i];
+      const Eigen::Index size = l.w.size(), mid = (size / 2) & ~Eigen::Index(15);
+      adamBlock(l.w.data(), mw_[i].data(), vw_[i].data(), l.gw.data(), lane == 0 ? 0 : mid, lane == 0 ? mid : size, beta1_, beta2_,
+                step, eps);
+      if (lane == 0)
+        adamBlock(l.b.data(), mb_[i].data(), vb_[i].data(), l.gb.data(), 0, l.b.size(), beta1_, beta2_, step, eps);
+    }
+  };
+  inTwoLanes(twoLanes(), [&] { half(0); }, [&] { half(1); });
 }
 
 void Adam::save(std::ostream& os) const {

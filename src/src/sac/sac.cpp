@@ -1,5 +1,7 @@
 #include "gcp_core/sac/sac.h"
 
+#include "gcp_core/util/lanes.h"
+
 #include <cmath>
 #include <istream>
 #include <ostream>
@@ -39,8 +41,10 @@ Matrix Sac::noise(Eigen::Index cols, Rng& rng) const {
   return eps;
 }
 
-Sac::Sample Sac::sampleWithNoise(const Matrix& input, const Matrix& eps) {
-  const Matrix& out = actor_.forward(input);
+Sac::Sample Sac::sampleWithNoise(const Matrix& input, const Matrix& eps) { return sampleWithNoise(input, eps, actor_cache_); }
+
+Sac::Sample Sac::sampleWithNoise(const Matrix& input, const Matrix& eps, MlpCache& cache) const {
+  const Matrix& out = actor_.forward(input, cache);
   Sample s;
   s.mean = out.topRows(action_dim_);
   s.raw_log_std = out.bottomRows(action_dim_);
@@ -72,13 +76,13 @@ Matrix Sac::actorOutputGrad(const Matrix& input, const Sample& s, float* loss) {
   const auto n = static_cast<float>(input.cols());
   const float alpha = this->alpha();
   const Matrix x = criticInput(input, s.action);
-  const Eigen::RowVectorXf q1 = critics_[0].forward(x);
-  const Eigen::RowVectorXf q2 = critics_[1].forward(x);
+  Eigen::RowVectorXf q1, q2;
+  inTwoLanes(twoLanes(), [&] { q1 = critics_[0].forward(x); }, [&] { q2 = critics_[1].forward(x); });
   // d loss / d q_i for the critic that is the minimum of each column
   const Eigen::RowVectorXf pick1 = (q1.array() <= q2.array()).cast<float>();
   Matrix dx1, dx2;
-  critics_[0].backward(Matrix(-pick1 / n), &dx1, false);
-  critics_[1].backward(Matrix(-(1.0f - pick1.array()).matrix() / n), &dx2, false);
+  inTwoLanes(twoLanes(), [&] { critics_[0].backward(Matrix(-pick1 / n), &dx1, false); },
+       [&] { critics_[1].backward(Matrix(-(1.0f - pick1.array()).matrix() / n), &dx2, false); });
   const Matrix dloss_da = dx1.bottomRows(action_dim_) + dx2.bottomRows(action_dim_);
   if (loss != nullptr) *loss = (alpha * s.log_prob.transpose().array() - q1.array().min(q2.array())).mean();
 
@@ -106,14 +110,19 @@ float Sac::criticLoss(int i, const Matrix& x, const Eigen::RowVectorXf& y, bool 
   return diff.squaredNorm() / n;
 }
 
-float Sac::actorLoss(const Matrix& input, const Matrix& eps, bool grad, Vector* log_prob) {
-  const Sample s = sampleWithNoise(input, eps);
+float Sac::actorStep(const Sample& s, const Matrix& input, bool grad) {
   float loss = 0;
   const Matrix dout = actorOutputGrad(input, s, &loss);
   if (grad) {
     actor_.zeroGrad();
-    actor_.backward(dout, nullptr);  // the actor's cache still holds the forward pass of `s`
+    actor_.backward(dout, nullptr, true, actor_cache_);  // actor_cache_ still holds the forward pass of `s`
   }
+  return loss;
+}
+
+float Sac::actorLoss(const Matrix& input, const Matrix& eps, bool grad, Vector* log_prob) {
+  const Sample s = sampleWithNoise(input, eps);
+  const float loss = actorStep(s, input, grad);
   if (log_prob != nullptr) *log_prob = s.log_prob;
   return loss;
 }
@@ -121,13 +130,21 @@ float Sac::actorLoss(const Matrix& input, const Matrix& eps, bool grad, Vector* 
 SacStats Sac::update(const SacBatch& b, Rng& rng) {
   SacStats st;
   const float alpha = this->alpha();
+  // the noise of the target's next actions, then of the actor's step: the order of the draws fixes the run
+  const Matrix next_eps = noise(b.next_input.cols(), rng);
+  const Matrix eps = noise(b.input.cols(), rng);
+
+  // Two lanes: the actor's passes at t + 1 and at t (the actor changes only at the end), then one lane per twin
+  // critic. Every quantity is the one the serial order computes: the critics' step comes before the actor's.
+  Sample next, cur;
+  inTwoLanes(twoLanes(), [&] { next = sampleWithNoise(b.next_input, next_eps, next_cache_); },
+       [&] { cur = sampleWithNoise(b.input, eps, actor_cache_); });
 
   // Critic target: r + gamma (1 - term) (min Q_targ(s', a') - alpha log pi(a'|s')); an m-step return has its
   // discounted reward sum in r, the state m steps on in s' and gamma^m in b.discount.
-  const Sample next = sampleWithNoise(b.next_input, noise(b.next_input.cols(), rng));
   const Matrix xn = criticInput(b.next_input, next.action);
-  const Eigen::RowVectorXf tq1 = targets_[0].forward(xn);
-  const Eigen::RowVectorXf tq2 = targets_[1].forward(xn);
+  Eigen::RowVectorXf tq1, tq2;
+  inTwoLanes(twoLanes(), [&] { tq1 = targets_[0].forward(xn); }, [&] { tq2 = targets_[1].forward(xn); });
   const Eigen::ArrayXf soft = tq1.array().min(tq2.array()).transpose() - alpha * next.log_prob.array();
   Eigen::ArrayXf disc = Eigen::ArrayXf::Constant(b.reward.size(), config_.gamma);
   if (b.discount.size() == b.reward.size()) disc = b.discount.array();
@@ -135,26 +152,26 @@ SacStats Sac::update(const SacBatch& b, Rng& rng) {
   if (b.target_max.size() == y.size()) y = y.cwiseMin(b.target_max.transpose());
 
   const Matrix x = criticInput(b.input, b.action);
-  for (int i = 0; i < 2; ++i) {
-    st.critic_loss += criticLoss(i, x, y, true, i == 0 ? &st.q_mean : nullptr);
+  float loss[2] = {0, 0};
+  auto criticStep = [&](int i) {
+    loss[i] = criticLoss(i, x, y, true, i == 0 ? &st.q_mean : nullptr);
     critic_opt_[i].step(critics_[i]);
-  }
+    targets_[i].polyak(critics_[i], config_.tau);  // target i is not read again in this update
+  };
+  inTwoLanes(twoLanes(), [&] { criticStep(0); }, [&] { criticStep(1); });
+  st.critic_loss = loss[0] + loss[1];
 
   // Actor: minimise mean(alpha log pi - min Q) through the reparameterised sample.
-  const Matrix eps = noise(b.input.cols(), rng);
-  Vector log_prob;
-  st.actor_loss = actorLoss(b.input, eps, true, &log_prob);
+  st.actor_loss = actorStep(cur, b.input, true);
   actor_opt_.step(actor_);
 
   // Temperature: d/dlog_alpha of -alpha (log pi + target_entropy).
-  st.entropy = -log_prob.mean();
+  st.entropy = -cur.log_prob.mean();
   if (config_.auto_alpha) {
-    const float grad = -alpha * (log_prob.array() + target_entropy_).mean();
+    const float grad = -alpha * (cur.log_prob.array() + target_entropy_).mean();
     log_alpha_ = alpha_opt_.step(log_alpha_, grad);
   }
   st.alpha = this->alpha();
-
-  for (int i = 0; i < 2; ++i) targets_[i].polyak(critics_[i], config_.tau);
   return st;
 }
 

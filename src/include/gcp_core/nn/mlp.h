@@ -14,6 +14,13 @@ struct Linear {
   Vector b, gb;  ///< out
 };
 
+/// The activations of one forward pass, kept for the backward pass that follows it. Several caches let one
+/// network run several forward passes at once (on other threads), each with its own backward pass.
+struct MlpCache {
+  std::vector<Matrix> acts;  ///< acts[i] = input of layer i (post-ReLU); acts.back() = output
+  Matrix delta, delta_next;  ///< backward-pass work space, kept so that a batch of the same size allocates nothing
+};
+
 /// Fully connected ReLU network; activations cached by forward() for the next backward().
 class Mlp {
  public:
@@ -22,10 +29,14 @@ class Mlp {
   Mlp(int in, const std::vector<int>& hidden, int out, Rng& rng);
 
   /// Forward pass over a batch (in x B); returns the output (out x B), valid until the next call.
-  const Matrix& forward(const Matrix& x);
+  const Matrix& forward(const Matrix& x) { return forward(x, cache_); }
+  /// The same into another cache; reads the weights only, so passes into distinct caches may run at once.
+  const Matrix& forward(const Matrix& x, MlpCache& cache) const;
   /// Backward pass for d loss / d output. Adds parameter gradients when accumulate is true;
   /// writes d loss / d input into dx when it is not null.
-  void backward(const Matrix& dout, Matrix* dx, bool accumulate = true);
+  void backward(const Matrix& dout, Matrix* dx, bool accumulate = true) { backward(dout, dx, accumulate, cache_); }
+  /// The same for the forward pass held in `cache`.
+  void backward(const Matrix& dout, Matrix* dx, bool accumulate, MlpCache& cache);
   /// Zero the gradient accumulators.
   void zeroGrad();
   /// this <- tau * other + (1 - tau) * this (Polyak averaging of target networks).
@@ -45,8 +56,7 @@ class Mlp {
 
  private:
   std::vector<Linear> layers_;
-  std::vector<Matrix> acts_;  ///< acts_[i] = input of layer i (post-ReLU); acts_.back() = output
-  Matrix delta_, delta_next_;
+  MlpCache cache_;  ///< the cache of forward(x) and backward(dout, dx, accumulate)
 };
 
 /// Adam over every weight and bias of one network.

@@ -58,8 +58,10 @@ class Sac {
     Matrix action, mean, log_std, raw_log_std, std, eps;
     Vector log_prob;
   };
-  /// Sample actions for a batch given fixed noise eps (action_dim x B), using the actor's current cache.
+  /// Sample actions for a batch given fixed noise eps (action_dim x B), into the actor's own cache.
   Sample sampleWithNoise(const Matrix& input, const Matrix& eps);
+  /// The same into `cache` (the actor's weights are only read).
+  Sample sampleWithNoise(const Matrix& input, const Matrix& eps, MlpCache& cache) const;
   /// Gradient of the actor loss mean(alpha * logp - min Q) w.r.t. the actor's output, for a sample.
   Matrix actorOutputGrad(const Matrix& input, const Sample& s, float* loss);
   /// Actor loss for fixed noise; with grad, the actor's parameter gradients are set to its gradient.
@@ -69,10 +71,13 @@ class Sac {
 
  private:
   Matrix noise(Eigen::Index cols, Rng& rng) const;
+  /// Actor loss of sample s (its forward pass in actor_cache_); with grad, the actor's gradients are set to its gradient.
+  float actorStep(const Sample& s, const Matrix& input, bool grad);
 
   int input_dim_, action_dim_;
   SacConfig config_;
   Mlp actor_;
+  MlpCache actor_cache_, next_cache_;  ///< the actor's passes at t and at t + 1 of an update
   Mlp critics_[2], targets_[2];
   Adam actor_opt_, critic_opt_[2];
   float log_alpha_;
