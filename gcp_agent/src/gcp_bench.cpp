@@ -1,9 +1,17 @@
-// gcp_bench: simulator steps per second of every environment, SAC gradient updates per second and
-// whole-loop training steps per second, as a table.
+// gcp_bench: the in-process rows of scripts/bench, as markdown table rows. Each figure is measured --repeat times
+// (min / median / max). Rows: the simulator alone; SAC updates of every environment's network with their
+// matrix-product FLOPs beside Eigen's products of the same shapes timed in this process; HER batch sampling with its
+// planner calls; the learning phase of gcp_train (one update per step). `--rss ENV` instead fills a replay buffer of
+// 1M transitions and prints its memory against the bytes it stores (one process per environment: peak RSS is the
+// process's).
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <functional>
 #include <iostream>
+#include <malloc.h>
 #include <sstream>
 #include <unistd.h>
 
@@ -18,73 +26,280 @@ using Clock = std::chrono::steady_clock;
 
 double seconds(Clock::time_point a) { return std::chrono::duration<double>(Clock::now() - a).count(); }
 
-/// Updates/s of Sac::update on random batches of the given shape.
-double updatesPerSecond(int input_dim, int action_dim, const std::vector<int>& hidden, int batch, int threads, int updates) {
-  Eigen::setNbThreads(threads);
-  core::Rng rng(1);
-  core::SacConfig cfg;
-  cfg.hidden = hidden;
-  cfg.batch_size = batch;
-  core::Sac sac(input_dim, action_dim, cfg, rng);
-  core::SacBatch b;
-  b.input = core::Matrix::Random(input_dim, batch);
-  b.next_input = core::Matrix::Random(input_dim, batch);
-  b.action = core::Matrix::Random(action_dim, batch);
-  b.reward = (core::Vector::Random(batch).array() > 0).cast<float>();
-  b.terminal = b.reward;
-  for (int i = 0; i < 5; ++i) sac.update(b, rng);  // warm-up
-  const auto t0 = Clock::now();
-  for (int i = 0; i < updates; ++i) sac.update(b, rng);
-  return updates / seconds(t0);
+struct Stats {
+  double min = 0, median = 0, max = 0;
+};
+
+/// `repeat` measurements of `rate` (each a rate per second), summarised.
+Stats measure(int repeat, const std::function<double()>& rate) {
+  std::vector<double> v;
+  for (int i = 0; i < repeat; ++i) v.push_back(rate());
+  std::sort(v.begin(), v.end());
+  return {v.front(), v[v.size() / 2], v.back()};
 }
 
-/// Environment steps/s of the simulator alone: uniform random actions, a new training episode whenever one ends.
-double simStepsPerSecond(const std::string& name, long steps) {
-  auto env = core::makeEnv(core::loadEnvConfig(name));
-  core::Rng rng(3);
-  core::Vector a(env->actionDim());
-  env->reset(rng);
+/// Calls of `f` per second over at least `budget` seconds (after one untimed call).
+double callsPerSecond(double budget, const std::function<void()>& f) {
+  f();
+  long n = 0;
   const auto t0 = Clock::now();
-  for (long i = 0; i < steps; ++i) {
-    for (Eigen::Index k = 0; k < a.size(); ++k) a[k] = static_cast<float>(rng.uniform(-1, 1));
-    const core::StepResult r = env->step(a);
-    if (r.terminal || r.truncated) env->reset(rng);
-  }
-  return steps / seconds(t0);
+  do {
+    f();
+    ++n;
+  } while (seconds(t0) < budget);
+  return n / seconds(t0);
 }
 
-std::string shape(const std::vector<int>& hidden) {
+void row(const std::string& what, const std::string& shape, int threads, const Stats& s, const char* unit, const std::string& note,
+         const char* fmt = "%.1f") {
+  auto f = [&](double x) {
+    char b[64];
+    std::snprintf(b, sizeof b, fmt, x);
+    return std::string(b);
+  };
+  std::printf("| %s | %s | %d | %s | %s | %s | %s | %s |\n", what.c_str(), shape.c_str(), threads, f(s.min).c_str(), f(s.median).c_str(),
+              f(s.max).c_str(), unit, note.c_str());
+  std::fflush(stdout);
+}
+
+std::string shapeOf(const std::vector<int>& hidden) {
   std::string s = "[";
   for (std::size_t i = 0; i < hidden.size(); ++i) s += (i ? "," : "") + std::to_string(hidden[i]);
   return s + "]";
 }
 
-/// Seconds of one whole gcp_train run (acting, replay with HER, one update per step, evaluations).
-double trainSeconds(const std::string& env, const std::string& agent, long steps, long random_steps, int threads) {
-  YAML::Node over;
-  over["steps"] = steps;
-  over["random_steps"] = random_steps;
-  over["eval_every"] = steps;
-  over["threads"] = threads;
-  over["progress_seconds"] = 86400;  // no progress line within a benchmark run (the largest period allowed)
-  const auto cfg = core::TrainConfig::resolve(env, agent, over);
-  core::Trainer t(cfg);
-  const auto dir = std::filesystem::temp_directory_path() / ("gcp_bench_" + std::to_string(::getpid()));
-  std::ostringstream sink;
-  const auto t0 = Clock::now();
-  t.run(dir.string(), sink);
-  const double s = seconds(t0);
-  std::filesystem::remove_all(dir);
-  return s;
+/// One matrix product of an update: C (m x n) = A (m x k) B (k x n), A or B read transposed.
+struct Product {
+  int m, n, k;
+  bool trans_a, trans_b;
+};
+
+/// The products of one Sac::update (sac.cpp) for networks of these layer sizes, batch b: the actor forward at t and
+/// t+1; both target critics forward; each critic forward, weight gradients and the gradients passed down (not into
+/// the input); each critic forward and backward to the action for the actor; the actor's weight gradients and the
+/// gradients passed down.
+std::vector<Product> updateProducts(int input, int action, const std::vector<int>& hidden, int b) {
+  auto sizes = [&](int in, int out) {
+    std::vector<int> s{in};
+    s.insert(s.end(), hidden.begin(), hidden.end());
+    s.push_back(out);
+    return s;
+  };
+  const auto actor = sizes(input, 2 * action), critic = sizes(input + action, 1);
+  std::vector<Product> p;
+  auto forward = [&](const std::vector<int>& s) {
+    for (std::size_t l = 0; l + 1 < s.size(); ++l) p.push_back({s[l + 1], b, s[l], false, false});
+  };
+  auto backward = [&](const std::vector<int>& s, bool weights, bool into_input) {
+    for (std::size_t l = s.size() - 1; l-- > 0;) {
+      if (weights) p.push_back({s[l + 1], s[l], b, false, true});
+      if (l > 0 || into_input) p.push_back({s[l], b, s[l + 1], true, false});
+    }
+  };
+  for (int i = 0; i < 2; ++i) forward(actor);
+  for (int i = 0; i < 2; ++i) forward(critic);
+  for (int i = 0; i < 2; ++i) {
+    forward(critic);
+    backward(critic, true, false);
+  }
+  for (int i = 0; i < 2; ++i) {
+    forward(critic);
+    backward(critic, false, true);
+  }
+  backward(actor, true, false);
+  return p;
 }
 
-/// Training steps/s of the learning phase (one update per step): the difference of a short and a long
-/// run with the same random warm-up, so start-up, warm-up and the evaluations cancel out.
-double trainStepsPerSecond(const std::string& env, const std::string& agent, long steps, int threads) {
-  const long warm = 300;
-  const double t_short = trainSeconds(env, agent, warm + steps / 5, warm, threads);
-  const double t_long = trainSeconds(env, agent, warm + steps, warm, threads);
-  return (steps - steps / 5) / (t_long - t_short);
+double flopsOf(const std::vector<Product>& ps) {
+  double f = 0;
+  for (const auto& p : ps) f += 2.0 * p.m * p.n * p.k;
+  return f;
+}
+
+/// Products per second of the whole list with Eigen on `threads` threads (each product as Mlp computes it).
+double productListsPerSecond(const std::vector<Product>& ps, int threads, double budget) {
+  Eigen::setNbThreads(threads);
+  std::vector<core::Matrix> a, b, c;
+  for (const auto& p : ps) {
+    a.push_back(core::Matrix::Random(p.trans_a ? p.k : p.m, p.trans_a ? p.m : p.k));
+    b.push_back(core::Matrix::Random(p.trans_b ? p.n : p.k, p.trans_b ? p.k : p.n));
+    c.push_back(core::Matrix::Zero(p.m, p.n));
+  }
+  return callsPerSecond(budget, [&] {
+    for (std::size_t i = 0; i < ps.size(); ++i) {
+      if (ps[i].trans_a) c[i].noalias() = a[i].transpose() * b[i];
+      else if (ps[i].trans_b) c[i].noalias() += a[i] * b[i].transpose();
+      else c[i].noalias() = a[i] * b[i];
+    }
+  });
+}
+
+/// Sac::update calls per second on a random batch of the given shape.
+double updatesPerSecond(int input, int action, const std::vector<int>& hidden, int batch, int threads, double budget) {
+  Eigen::setNbThreads(threads);
+  core::Rng rng(1);
+  core::SacConfig cfg;
+  cfg.hidden = hidden;
+  cfg.batch_size = batch;
+  core::Sac sac(input, action, cfg, rng);
+  core::SacBatch b;
+  b.input = core::Matrix::Random(input, batch);
+  b.next_input = core::Matrix::Random(input, batch);
+  b.action = core::Matrix::Random(action, batch);
+  b.reward = (core::Vector::Random(batch).array() > 0).cast<float>();
+  b.terminal = b.reward;
+  for (int i = 0; i < 3; ++i) sac.update(b, rng);  // warm-up
+  return callsPerSecond(budget, [&] { sac.update(b, rng); });
+}
+
+/// Environment steps/s of the simulator alone: uniform random actions, a new training episode whenever one ends.
+double simStepsPerSecond(const std::string& name, double budget) {
+  auto env = core::makeEnv(core::loadEnvConfig(name));
+  core::Rng rng(3);
+  core::Vector a(env->actionDim());
+  env->reset(rng);
+  long steps = 0;
+  const auto t0 = Clock::now();
+  while (seconds(t0) < budget)
+    for (int i = 0; i < 100; ++i, ++steps) {
+      for (Eigen::Index k = 0; k < a.size(); ++k) a[k] = static_cast<float>(rng.uniform(-1, 1));
+      const core::StepResult r = env->step(a);
+      if (r.terminal || r.truncated) env->reset(rng);
+    }
+  return steps / seconds(t0);
+}
+
+/// A gcp2 run of `steps` steps of which `random` are random, in a temporary folder, seen by `observer`.
+void trainRun(const std::string& env, long steps, long random, int threads, core::TrainObserver* observer,
+              const std::function<void(core::Trainer&)>& after = {}) {
+  YAML::Node over;
+  over["steps"] = steps;
+  over["random_steps"] = random;
+  over["eval_every"] = steps;
+  over["eval_episodes"] = 1;
+  over["threads"] = threads;
+  over["progress_seconds"] = 86400;  // no progress line within a benchmark run (the largest period allowed)
+  core::Trainer t(core::TrainConfig::resolve(env, "gcp2", over));
+  const auto dir = std::filesystem::temp_directory_path() / ("gcp_bench_" + std::to_string(::getpid()));
+  std::ostringstream sink;
+  core::RunOptions options;
+  options.observer = observer;
+  t.run(dir.string(), sink, options);
+  if (after) after(t);
+  std::filesystem::remove_all(dir);
+}
+
+/// Clocks the steps from `from` to `to` of a run (every step's update and simulation; no evaluation in between).
+struct StepClock : core::TrainObserver {
+  long from, to;
+  Clock::time_point t0, t1;
+  StepClock(long a, long b) : from(a), to(b) {}
+  void onStep(const core::TrainProgress& p) override {
+    if (p.step == from) t0 = Clock::now();
+    if (p.step == to) t1 = Clock::now();
+  }
+  double rate() const { return (to - from) / std::chrono::duration<double>(t1 - t0).count(); }
+};
+
+/// Training steps/s of the learning phase: `steps` steps after 300 random ones and the first episode's end.
+double learningStepsPerSecond(const std::string& env, long steps, int threads) {
+  const long warm = 300, skip = 50;
+  StepClock clock(warm + skip, warm + skip + steps);
+  trainRun(env, clock.to + 1, warm, threads, &clock);
+  return clock.rate();
+}
+
+/// Batches of 256 sampled per second from the buffer of a run of `fill` random steps; `queries`: planner calls
+/// per batch (bg' recomputed).
+double herBatchesPerSecond(const std::string& env, long fill, double budget, double* queries) {
+  double rate = 0;
+  trainRun(env, fill, fill, 1, nullptr, [&](core::Trainer& t) {
+    core::Rng rng(5);
+    long q = 0, n = 0;
+    rate = callsPerSecond(budget, [&] {
+      core::SampledGoals sg;
+      t.buffer().sample(256, t.inputs(), rng, &sg);
+      q += sg.planner_queries;
+      ++n;
+    });
+    *queries = static_cast<double>(q) / n;
+  });
+  return rate;
+}
+
+/// A field of /proc/self/status in kB (VmRSS: resident now, VmHWM: the peak).
+long procStatusKb(const std::string& field) {
+  std::ifstream in("/proc/self/status");
+  for (std::string line; std::getline(in, line);)
+    if (line.rfind(field + ":", 0) == 0) return std::stol(line.substr(field.size() + 1));
+  return -1;
+}
+
+/// Heap bytes the process has allocated and not freed (glibc's arena and mmap blocks).
+double heapInUse() {
+  const struct mallinfo2 m = mallinfo2();
+  return static_cast<double>(m.uordblks + m.hblkhd);
+}
+
+/// Bytes of the matrices of every episode in `buffer` (states, achieved goals, actions, sub-step paths, goals).
+double storedBytes(const core::EpisodeBuffer& buffer) {
+  double floats = 0;
+  for (std::size_t i = 0; i < buffer.episodes(); ++i) {
+    const core::EpisodeView e = buffer.episode(i);
+    floats += static_cast<double>(e.obs.size() + e.ag.size() + e.actions.size() + e.paths.size() + e.bg.size() + e.fg.size());
+  }
+  return 4 * floats;
+}
+
+/// Replay memory of `capacity` transitions of `env`: episodes of a random run copied into a buffer until it is full
+/// (the heap it takes against the bytes of its matrices), then as many again and half as many more, the oldest
+/// dropped (the process's resident memory after each: flat once the buffer is full).
+void rssRow(const std::string& env, long capacity) {
+  trainRun(env, 20000, 20000, 1, nullptr, [&](core::Trainer& t) {
+    core::EpisodeBuffer buffer(capacity, t.evalEnv(), t.planner(), t.spec(), t.config().her);
+    const double heap0 = heapInUse();
+    auto fill = [&](long n) {
+      for (long added = 0; added < n;)
+        for (std::size_t i = 0; i < t.buffer().episodes() && added < n; ++i) {
+          added += t.buffer().episode(i).length();
+          buffer.add(t.buffer().episode(i).copy());
+        }
+    };
+    fill(capacity);
+    const double heap_full = heapInUse() - heap0, bytes = storedBytes(buffer);
+    fill(capacity);  // every stored episode replaced once: the block has been written end to end
+    const long rss_turned = procStatusKb("VmRSS");
+    fill(capacity / 2);
+    const double heap_after = heapInUse() - heap0, mib = 1.0 / (1 << 20);
+    char note[320];
+    std::snprintf(note, sizeof note,
+                  "%ld episodes; their matrices %.0f MiB, the heap they take %.2fx that; process RSS %.0f MiB after %ld more "
+                  "transitions, %.0f MiB after %ld more",
+                  static_cast<long>(buffer.episodes()), bytes * mib, heap_full / bytes, rss_turned / 1024.0, capacity,
+                  procStatusKb("VmRSS") / 1024.0, capacity + capacity / 2);
+    row("replay memory, " + env + ", " + std::to_string(capacity) + " transitions", "-", 1, {heap_full * mib, heap_full * mib, heap_after * mib},
+        "MiB", note, "%.0f");
+  });
+}
+
+/// The update rows of one environment's network on 1 and 2 threads, with the FLOPs of its products and Eigen's
+/// rate on the same products.
+void updateRows(const std::string& env, int repeat, double budget) {
+  core::Trainer t(core::TrainConfig::resolve(env, "gcp2", YAML::Node()));
+  const auto& sac = t.config().sac;
+  const int input = t.inputs().dim(), action = t.evalEnv().actionDim(), batch = sac.batch_size;
+  const auto products = updateProducts(input, action, sac.hidden, batch);
+  const double gflop = flopsOf(products) / 1e9;
+  const std::string shape = shapeOf(sac.hidden) + " in " + std::to_string(input) + " act " + std::to_string(action) + " batch " +
+                            std::to_string(batch);
+  for (int threads : {1, 2}) {
+    const Stats u = measure(repeat, [&] { return updatesPerSecond(input, action, sac.hidden, batch, threads, budget); });
+    const Stats g = measure(repeat, [&] { return productListsPerSecond(products, threads, budget) * gflop; });
+    char note[200];
+    std::snprintf(note, sizeof note, "%.3f GFLOP/update: %.0f GFLOP/s; Eigen's products alone %.0f GFLOP/s; ratio %.2f", gflop,
+                  u.median * gflop, g.median, u.median * gflop / g.median);
+    row("SAC update, " + env, shape, threads, u, "updates/s", note);
+  }
 }
 }  // namespace
 
@@ -92,42 +307,40 @@ int main(int argc, char** argv) {
   gcp::core::keepLargeAllocationsOnTheHeap();
   return agent::runTool("gcp_bench", [&] {
     const agent::Args args(argc, argv,
-                           {{"updates", "timed SAC updates per row (default 300)"},
-                            {"steps", "learning-phase steps of the training rows (default 3000)"},
-                            {"env", "environment of the training rows (default dubins_hallway)"},
-                            {"sim-steps", "random-action steps timed per environment in the simulator rows (default 20000)"}},
-                           "usage: gcp_bench [--updates N] [--steps N] [--env NAME] [--sim-steps N]");
+                           {{"repeat", "measurements per row, summarised as min / median / max (default 5)"},
+                            {"seconds", "seconds per measurement of the rate rows (default 1)"},
+                            {"steps", "learning-phase steps per measurement, Dubins and Cartpole; a fifth on SnakeMaze5, a tenth on Humanoid (default 2000)"},
+                            {"env", "only this environment (default: all)"},
+                            {"rss", "ENV: instead, the replay memory row of ENV at 1M transitions"}},
+                           "usage: gcp_bench [--repeat N] [--seconds S] [--steps N] [--env NAME] | --rss ENV");
     if (args.help()) {
       std::cout << args.usage();
       return 0;
     }
-    const int updates = static_cast<int>(args.getLong("updates", 300));
-    const long steps = args.getLong("steps", 3000);
-    const std::string env = args.get("env", "dubins_hallway");
-    const long sim_steps = args.getLong("sim-steps", 20000);
-    if (updates < 1 || steps < 500 || sim_steps < 1) throw core::UsageError("--updates and --sim-steps must be >= 1 and --steps >= 500");
-    const auto train_cfg = core::TrainConfig::resolve(env, "gcp2", YAML::Node());
-    std::printf("| benchmark | shape | threads | rate |\n|---|---|---|---|\n");
-    for (const auto& name : core::environmentNames()) {
-      const double r = simStepsPerSecond(name, sim_steps);
-      std::printf("| simulator alone, %s, random actions | - | 1 | %.0f steps/s |\n", name.c_str(), r);
-      std::fflush(stdout);
+    if (args.has("rss")) {
+      rssRow(args.get("rss"), 1000000);
+      return 0;
     }
-    for (int threads : {1, 2}) {
-      const double u = updatesPerSecond(12, 1, {256, 256}, 256, threads, updates);
-      std::printf("| SAC update (gcp2 input 12, action 1) | [256,256] batch 256 | %d | %.1f updates/s |\n", threads, u);
-      std::fflush(stdout);
+    const int repeat = static_cast<int>(args.getLong("repeat", 5));
+    const double budget = std::stod(args.get("seconds", "1"));
+    const long steps = args.getLong("steps", 2000);
+    if (repeat < 1 || !(budget > 0) || steps < 100) throw core::UsageError("--repeat must be >= 1, --seconds > 0 and --steps >= 100");
+    std::vector<std::string> envs = core::environmentNames();
+    if (args.has("env")) envs = {args.get("env")};
+    std::printf("| benchmark | shape | threads | min | median | max | unit | note |\n|---|---|---|---|---|---|---|---|\n");
+    for (const auto& e : envs) row("simulator alone, " + e + ", random actions", "-", 1, measure(repeat, [&] { return simStepsPerSecond(e, budget); }), "steps/s", "", "%.0f");
+    for (const auto& e : envs) updateRows(e, repeat, budget);
+    for (const auto& e : envs) {
+      double q = 0;
+      const Stats s = measure(repeat, [&] { return 1000.0 / herBatchesPerSecond(e, 5000, budget, &q); });
+      row("HER batch of 256 with its planner calls, " + e, "5000 stored steps", 1, s, "ms/batch", std::to_string(static_cast<int>(q + 0.5)) + " planner queries per batch", "%.3f");
     }
-    for (int threads : {1, 2}) {
-      const double u = updatesPerSecond(12, 1, {512, 512}, 256, threads, std::max(1, updates / 3));
-      std::printf("| SAC update (gcp2 input 12, action 1) | [512,512] batch 256 | %d | %.1f updates/s |\n", threads, u);
-      std::fflush(stdout);
-    }
-    for (int threads : {1, 2}) {
-      const double s = trainStepsPerSecond(env, "gcp2", steps, threads);
-      std::printf("| gcp_train learning phase, %s gcp2, 1 update/step | %s batch %d | %d | %.1f steps/s |\n", env.c_str(),
-                  shape(train_cfg.sac.hidden).c_str(), train_cfg.sac.batch_size, threads, s);
-      std::fflush(stdout);
+    for (const auto& e : envs) {
+      const long n = e == "snake_maze5" ? steps / 5 : e == "gc_humanoid_walk" ? steps / 10 : steps;
+      const auto cfg = core::TrainConfig::resolve(e, "gcp2", YAML::Node());
+      for (int threads : {1, 2})
+        row("gcp_train learning phase, " + e + " gcp2, 1 update/step", shapeOf(cfg.sac.hidden) + " batch " + std::to_string(cfg.sac.batch_size), threads,
+            measure(repeat, [&] { return learningStepsPerSecond(e, n, threads); }), "steps/s", std::to_string(n) + " steps");
     }
     return 0;
   });

@@ -65,7 +65,7 @@ struct Fixture : test::DubinsFixture {
 };
 
 /// Index k of the state whose achieved goal equals g, or -1.
-int stateIndex(const Episode& ep, const Vector& g) {
+int stateIndex(const EpisodeView& ep, const Vector& g) {
   for (int k = 0; k <= ep.length(); ++k)
     if ((ep.ag.col(k) - g).norm() < 1e-6) return k;
   return -1;
@@ -76,7 +76,7 @@ TEST(TwoGoalHer, RelabelsWithOrderedFutureAchievedGoals) {
   Fixture f;
   SampledGoals g;
   f.sampleDrive("gcp2", "both", 1.0f, 3, 256, &g);
-  const Episode& ep = f.buf->episode(0);
+  const EpisodeView ep = f.buf->episode(0);
   for (int i = 0; i < 256; ++i) {
     ASSERT_TRUE(g.relabelled[i]);
     const int k1 = stateIndex(ep, g.bg.col(i)), k2 = stateIndex(ep, g.fg.col(i));
@@ -92,7 +92,7 @@ TEST(TwoGoalHer, RecomputesRewardTerminalAndNextBgWithOneBatchedPlannerCall) {
   Fixture f;
   SampledGoals g;
   const SacBatch b = f.sampleDrive("gcp2", "both", 0.8f, 4, 256, &g);
-  const Episode& ep = f.buf->episode(0);
+  const EpisodeView ep = f.buf->episode(0);
   int reached = 0, relabelled = 0;
   for (int i = 0; i < 256; ++i) {
     const auto path = ep.path(g.step[i]);
@@ -127,7 +127,7 @@ TEST(TwoGoalHer, NStepTargetsSumTheRelabelledRewardsWithTheGoalSwitchesInside) {
     her.gamma = 0.9f;
     EpisodeBuffer buf(1000, f.env, f.counting, AgentSpec::parse("gcp2"), her);
     buf.add(f.drive("gcp2", 20));
-    const Episode& ep = buf.episode(0);
+    const EpisodeView ep = buf.episode(0);
     InputBuilder inputs(f.env, true);
     Rng rng(21);
     SampledGoals g;
@@ -173,7 +173,7 @@ TEST(TwoGoalHer, AblationsRelabelOnlyWhatTheyName) {
   for (const char* mode : {"bg_only", "fg_only", "none"}) {
     SampledGoals g;
     f.sampleDrive("gcp2", mode, 1.0f, 5, 128, &g);
-    const Episode& ep = f.buf->episode(0);
+    const EpisodeView ep = f.buf->episode(0);
     int bg_changed = 0, fg_changed = 0;
     for (int i = 0; i < 128; ++i) {
       bg_changed += (g.bg.col(i) - ep.bg.col(g.step[i])).norm() > 1e-6;
@@ -190,7 +190,7 @@ TEST(TwoGoalHer, AblationAgentsRelabelOnlyTheGoalTheirNameKeeps) {
   for (const char* agent : {"gcp2_no_bg_her", "gcp2_no_fg_her"}) {
     SampledGoals g;
     f.sampleDrive(agent, "both", 1.0f, 5, 128, &g);
-    const Episode& ep = f.buf->episode(0);
+    const EpisodeView ep = f.buf->episode(0);
     int bg_changed = 0, fg_changed = 0;
     for (int i = 0; i < 128; ++i) {
       bg_changed += (g.bg.col(i) - ep.bg.col(g.step[i])).norm() > 1e-6;
@@ -206,7 +206,7 @@ TEST(SingleGoalHer, MyopicAgentLearnsTheStandardGcMdp) {
   Fixture f;
   SampledGoals g;
   const SacBatch b = f.sampleDrive("sac_her_seq", "both", 0.8f, 6, 256, &g);
-  const Episode& ep = f.buf->episode(0);
+  const EpisodeView ep = f.buf->episode(0);
   for (int i = 0; i < 256; ++i) {
     const bool hit = f.env.reached(ep.path(g.step[i]), g.bg.col(i));
     EXPECT_EQ(b.reward[i], hit ? 1.f : 0.f);
@@ -331,4 +331,67 @@ TEST(TwoGoalHer, ClipFinalCapsTheTargetWhereBgIsFgAndClipAllEverywhere) {
   EpisodeBuffer plain(1000, f.env, f.counting, AgentSpec::parse("gcp2"), her);
   plain.add(f.drive("gcp2", 20));
   EXPECT_EQ(plain.sample(8, inputs, rng).target_max.size(), 0);  // off by default: the paper's targets
+}
+
+namespace {
+/// An episode of T steps whose every float says where it is: value = 1000 * id + position.
+Episode numbered(int id, int T, int substeps, bool absorbing) {
+  Episode e;
+  e.obs.resize(4, T + 1);
+  e.ag.resize(2, T + 1);
+  e.actions.resize(1, T);
+  e.paths.resize(2, T * substeps);
+  e.bg.resize(2, T);
+  e.fg.resize(2, T);
+  float v = 1000.f * static_cast<float>(id);
+  for (Matrix* m : {&e.obs, &e.ag, &e.actions, &e.paths, &e.bg, &e.fg})
+    for (Eigen::Index k = 0; k < m->size(); ++k) m->data()[k] = v++;
+  e.env_goal = Vector::Constant(2, v);
+  if (absorbing)
+    for (int t = 0; t < T; ++t) e.absorbing.push_back(static_cast<unsigned char>(t % 3 == 0));
+  e.substeps = substeps;
+  e.env_terminal = id % 2 == 0;
+  return e;
+}
+
+void expectSame(const EpisodeView& v, const Episode& e) {
+  EXPECT_EQ(v.obs, e.obs);
+  EXPECT_EQ(v.ag, e.ag);
+  EXPECT_EQ(v.actions, e.actions);
+  EXPECT_EQ(v.paths, e.paths);
+  EXPECT_EQ(v.bg, e.bg);
+  EXPECT_EQ(v.fg, e.fg);
+  EXPECT_EQ(v.env_goal, e.env_goal);
+  EXPECT_EQ(v.substeps, e.substeps);
+  EXPECT_EQ(v.env_terminal, e.env_terminal);
+  for (int t = 0; t < e.length(); ++t) EXPECT_EQ(v.absorbingAfter(t), e.absorbingAfter(t));
+}
+}  // namespace
+
+// Episodes of many lengths through a store that keeps about 2000 steps: what it returns is what went in, across the
+// moves to the front and the growth, and the block stays within a few percent of the floats it holds.
+TEST(EpisodeStoreTest, ReturnsWhatWasStoredAndStaysNearItsSize) {
+  EpisodeStore store;
+  std::deque<Episode> kept;
+  long steps = 0;
+  std::size_t most_used = 0;
+  for (int id = 0; id < 3000; ++id) {
+    const int T = 1 + (id * 37) % 120, substeps = 1 + id % 3;
+    kept.push_back(numbered(id, T, substeps, id % 5 == 0));
+    store.push(kept.back());
+    steps += T;
+    while (steps > 2000) {
+      steps -= kept.front().length();
+      kept.pop_front();
+      store.popFront();
+    }
+    most_used = std::max(most_used, store.usedFloats());
+    if (id % 500 == 0 || id > 2990) {
+      ASSERT_EQ(store.size(), kept.size());
+      for (std::size_t i = 0; i < kept.size(); ++i) expectSame(store[i], kept[i]);
+    }
+  }
+  EXPECT_LE(store.allocatedFloats(), most_used + most_used / 40 + 1024 + 2000);
+  const Episode copied = store[3].copy();
+  expectSame(store[3], copied);
 }

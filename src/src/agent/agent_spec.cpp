@@ -46,7 +46,7 @@ AgentSpec AgentSpec::parse(const std::string& name) {
                    "optionally with _no_bg_her or _no_fg_her (the paper's HER ablations)");
 }
 
-bool AgentSpec::relabel(const Matrix& ag, int t, const HerConfig& her, Rng& rng, Vector& bg, Vector& fg) const {
+bool AgentSpec::relabel(const Eigen::Ref<const Matrix>& ag, int t, const HerConfig& her, Rng& rng, Vector& bg, Vector& fg) const {
   const bool rbg = her.relabel_bg && her_bg, rfg = her.relabel_fg && her_fg;
   if (!(rbg || rfg) || !rng.bernoulli(her.relabel_prob)) return false;
   const long tmax = ag.cols() - 1;

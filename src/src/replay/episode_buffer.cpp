@@ -1,7 +1,10 @@
 #include "gcp_core/replay/episode_buffer.h"
 
 #include <algorithm>
+#include <cstdlib>
+#include <cstring>
 #include <limits>
+#include <new>
 #include <stdexcept>
 
 namespace gcp::core {
@@ -61,33 +64,116 @@ Episode EpisodeWriter::finish() {
   return e;
 }
 
+Episode EpisodeView::copy() const {
+  Episode e;
+  e.obs = obs;
+  e.ag = ag;
+  e.actions = actions;
+  e.paths = paths;
+  e.bg = bg;
+  e.fg = fg;
+  if (absorbing != nullptr) e.absorbing.assign(absorbing, absorbing + length());
+  e.env_goal = env_goal;
+  e.substeps = substeps;
+  e.env_terminal = env_terminal;
+  return e;
+}
+
+EpisodeStore::~EpisodeStore() { std::free(data_); }
+
+std::size_t EpisodeStore::floatsOf(const Record& r) const {
+  const auto T = static_cast<std::size_t>(r.length), o = static_cast<std::size_t>(obs_), g = static_cast<std::size_t>(goal_);
+  return (o + g) * (T + 1) + static_cast<std::size_t>(action_) * T + g * T * static_cast<std::size_t>(r.substeps) + 2 * g * T + g +
+         (r.absorbing ? (T + 3) / 4 : 0);
+}
+
+void EpisodeStore::makeRoom(std::size_t n) {
+  const std::size_t used = tail_ - head_;
+  if (head_ > 0 && used + n <= size_) {  // move the stored episodes to the front
+    std::memmove(data_, data_ + head_, used * sizeof(float));
+    for (Record& r : records_) r.at -= head_;
+    head_ = 0;
+    tail_ = used;
+    if (tail_ + n <= size_) return;
+  }
+  const std::size_t grown = (used + n) + (used + n) / 40 + 1024;
+  auto* p = static_cast<float*>(std::realloc(data_, grown * sizeof(float)));  // large blocks: mremap, no copy
+  if (p == nullptr) throw std::bad_alloc();
+  data_ = p;
+  size_ = grown;
+}
+
+void EpisodeStore::push(const Episode& e) {
+  if (records_.empty() && size_ == 0) {
+    obs_ = e.obs.rows();
+    goal_ = e.ag.rows();
+    action_ = e.actions.rows();
+  }
+  if (e.obs.rows() != obs_ || e.ag.rows() != goal_ || e.actions.rows() != action_)
+    throw std::logic_error("EpisodeStore::push: an episode of other sizes than the stored ones");
+  Record r{0, e.length(), static_cast<std::int16_t>(e.substeps), e.env_terminal, !e.absorbing.empty()};
+  const std::size_t n = floatsOf(r);
+  if (tail_ + n > size_) makeRoom(n);
+  r.at = tail_;
+  float* p = data_ + tail_;
+  for (const Matrix* m : {&e.obs, &e.ag, &e.actions, &e.paths, &e.bg, &e.fg}) p = std::copy_n(m->data(), m->size(), p);
+  p = std::copy_n(e.env_goal.data(), goal_, p);
+  if (r.absorbing) std::memcpy(p, e.absorbing.data(), e.absorbing.size());
+  tail_ += n;
+  records_.push_back(r);
+}
+
+void EpisodeStore::popFront() {
+  records_.pop_front();
+  head_ = records_.empty() ? tail_ : records_.front().at;
+  if (records_.empty()) head_ = tail_ = 0;
+}
+
+void EpisodeStore::clear() {
+  records_.clear();
+  head_ = tail_ = 0;
+}
+
+EpisodeView EpisodeStore::operator[](std::size_t i) const {
+  const Record& r = records_[i];
+  const Eigen::Index T = r.length, s = r.substeps;
+  const float* p = data_ + r.at;
+  auto take = [&p](Eigen::Index rows, Eigen::Index cols) {
+    EpisodeView::Cols m(p, rows, cols);
+    p += rows * cols;
+    return m;
+  };
+  auto obs = take(obs_, T + 1), ag = take(goal_, T + 1), actions = take(action_, T), paths = take(goal_, T * s), bg = take(goal_, T),
+       fg = take(goal_, T);
+  const Eigen::Map<const Vector> goal(p, goal_);
+  p += goal_;
+  return {obs, ag, actions, paths, bg, fg, goal, r.absorbing ? reinterpret_cast<const unsigned char*>(p) : nullptr, r.substeps, r.terminal};
+}
+
 EpisodeBuffer::EpisodeBuffer(long capacity, const Env& env, const Planner& planner, const AgentSpec& spec, const HerConfig& her)
     : capacity_(capacity), env_(env), planner_(planner), spec_(spec), her_(her) {}
 
 void EpisodeBuffer::add(Episode ep) {
   transitions_ += ep.length();
-  episodes_.push_back(std::move(ep));
-  bool dropped = false;
+  episodes_.push(ep);
+  ever_ += ep.length();
+  cumulative_.push_back(ever_);
   while (transitions_ > capacity_ && episodes_.size() > 1) {
-    transitions_ -= episodes_.front().length();
-    episodes_.pop_front();
-    dropped = true;
-  }
-  if (dropped) {
-    cumulative_.clear();
-    long c = 0;
-    for (const auto& e : episodes_) cumulative_.push_back(c += e.length());
-  } else {
-    cumulative_.push_back(transitions_);
+    transitions_ -= episodes_.length(0);
+    dropped_ += episodes_.length(0);
+    episodes_.popFront();
+    cumulative_.pop_front();
   }
 }
 
 void EpisodeBuffer::save(StateWriter& w) const {
   w.pod(static_cast<std::int64_t>(episodes_.size()));
-  for (const Episode& e : episodes_) {
-    for (const Matrix* m : {&e.obs, &e.ag, &e.actions, &e.paths, &e.bg, &e.fg}) w.matrix(*m);
-    w.pod(static_cast<std::int64_t>(e.absorbing.size()));
-    w.bytes(e.absorbing.data(), e.absorbing.size());
+  for (std::size_t i = 0; i < episodes_.size(); ++i) {
+    const EpisodeView e = episodes_[i];
+    for (const EpisodeView::Cols* m : {&e.obs, &e.ag, &e.actions, &e.paths, &e.bg, &e.fg}) w.matrix(*m);
+    const std::size_t flags = e.absorbing != nullptr ? static_cast<std::size_t>(e.length()) : 0;
+    w.pod(static_cast<std::int64_t>(flags));
+    w.bytes(e.absorbing, flags);
     w.vector(e.env_goal);
     w.pod(static_cast<std::int32_t>(e.substeps));
     w.pod(static_cast<std::uint8_t>(e.env_terminal));
@@ -97,7 +183,7 @@ void EpisodeBuffer::save(StateWriter& w) const {
 void EpisodeBuffer::load(StateReader& r) {
   episodes_.clear();
   cumulative_.clear();
-  transitions_ = 0;
+  transitions_ = ever_ = dropped_ = 0;
   const auto n = r.count("replay episode count", static_cast<std::int64_t>(r.left()));
   const auto o = env_.obsDim(), g = env_.goalDim(), a = env_.actionDim();
   for (std::int64_t i = 0; i < n; ++i) {
@@ -125,14 +211,15 @@ void EpisodeBuffer::load(StateReader& r) {
 std::pair<std::size_t, int> EpisodeBuffer::draw(Rng& rng) const {
   if (her_.episode_first) {  // the paper's Alg. 2: an episode, then a step of it
     const auto e = static_cast<std::size_t>(rng.uniformInt(0, static_cast<long>(episodes_.size()) - 1));
-    return {e, static_cast<int>(rng.uniformInt(0, episodes_[e].length() - 1))};
+    return {e, static_cast<int>(rng.uniformInt(0, episodes_.length(e) - 1))};
   }
   const long flat = static_cast<long>(rng.uniformInt(0, transitions_ - 1));
-  const auto e = static_cast<std::size_t>(std::upper_bound(cumulative_.begin(), cumulative_.end(), flat) - cumulative_.begin());
-  return {e, static_cast<int>(flat - (e == 0 ? 0 : cumulative_[e - 1]))};
+  const long at = flat + dropped_;  // counted from the first transition ever stored
+  const auto e = static_cast<std::size_t>(std::upper_bound(cumulative_.begin(), cumulative_.end(), at) - cumulative_.begin());
+  return {e, static_cast<int>(at - (e == 0 ? dropped_ : cumulative_[e - 1]))};
 }
 
-EpisodeBuffer::Target EpisodeBuffer::target(const Episode& ep, int t, const Vector& bg, const Vector& fg) const {
+EpisodeBuffer::Target EpisodeBuffer::target(const EpisodeView& ep, int t, const Vector& bg, const Vector& fg) const {
   // rewards of the (relabelled) goals from step t on: one step, or up to n_step with eq. 5's switches between
   Target r;
   r.next_bg = bg;  // eq. 5, "otherwise" branch; the goal-fixed GC-MDP always keeps it
@@ -228,7 +315,7 @@ void EpisodeBuffer::replan(const std::vector<Eigen::Index>& which, SampledGoals&
       continue;
     }
     sg.next_bg.col(i) = first.col(static_cast<Eigen::Index>(k));
-    const Episode& ep = episodes_[sg.episode[i]];
+    const EpisodeView ep = episodes_[sg.episode[i]];
     const Vector motion = ep.ag.col(sg.next_step[i]) - ep.ag.col(sg.next_step[i] - 1);
     sg.behind += goalBehind(sg.next_bg.col(i) - ep.ag.col(sg.next_step[i]), motion);
   }
@@ -256,7 +343,7 @@ SacBatch EpisodeBuffer::sample(int n, const InputBuilder& inputs, Rng& rng, Samp
   std::vector<Eigen::Index> need_plan, dropped;
   for (int i = 0; i < n; ++i) {
     const auto [e, t] = draw(rng);
-    const Episode& ep = episodes_[e];
+    const EpisodeView ep = episodes_[e];
     Vector bg = ep.bg.col(t), fg = spec_.twoGoals() ? Vector(ep.fg.col(t)) : bg;
     sg.relabelled[i] = spec_.relabel(ep.ag, t, her_, rng, bg, fg);
     const Target r = target(ep, t, bg, fg);
@@ -281,7 +368,7 @@ SacBatch EpisodeBuffer::sample(int n, const InputBuilder& inputs, Rng& rng, Samp
   b.input.resize(inputs.dim(), n);
   b.next_input.resize(inputs.dim(), n);
   for (int i = 0; i < n; ++i) {
-    const Episode& ep = episodes_[sg.episode[i]];
+    const EpisodeView ep = episodes_[sg.episode[i]];
     const int t = sg.step[i], s = sg.next_step[i];
     inputs.build(ep.obs.col(t), ep.ag.col(t), sg.bg.col(i), sg.fg.col(i), b.input.col(i));
     inputs.build(ep.obs.col(s), ep.ag.col(s), sg.next_bg.col(i), sg.fg.col(i), b.next_input.col(i));

@@ -62,10 +62,10 @@ void StateWriter::str(const std::string& s) {
   bytes(s.data(), s.size());
 }
 
-void StateWriter::matrix(const Matrix& m) {
-  pod(static_cast<std::int64_t>(m.rows()));
-  pod(static_cast<std::int64_t>(m.cols()));
-  bytes(m.data(), sizeof(float) * static_cast<std::size_t>(m.size()));
+void StateWriter::matrix(Eigen::Index rows, Eigen::Index cols, const float* data) {
+  pod(static_cast<std::int64_t>(rows));
+  pod(static_cast<std::int64_t>(cols));
+  bytes(data, sizeof(float) * static_cast<std::size_t>(rows * cols));
 }
 
 void StateReader::need(std::size_t n, const std::string& what) const {

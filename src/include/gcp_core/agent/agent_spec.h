@@ -68,7 +68,7 @@ struct AgentSpec {
   /// HER for a transition at step t of an episode with achieved goals `ag` (goal_dim x (T + 1)): with probability
   /// her.relabel_prob, GCP agents take the achieved goals of two future states s_k1, s_k2 (k uniform in [t + 1, T],
   /// the nearer one bg), the others one (bg = fg). `bg` and `fg` are replaced where relabelled; true if so.
-  bool relabel(const Matrix& ag, int t, const HerConfig& her, Rng& rng, Vector& bg, Vector& fg) const;
+  bool relabel(const Eigen::Ref<const Matrix>& ag, int t, const HerConfig& her, Rng& rng, Vector& bg, Vector& fg) const;
   /// Parse "sac_her", "sac_her_seq", "gcp_final", "gcp2", "gcp3", ..., a GCP name with "_no_bg_her" or "_no_fg_her"
   /// (gcp2_no_bg_her: the paper's GCP-2 w/o bg); throws UsageError listing the valid names.
   static AgentSpec parse(const std::string& name);

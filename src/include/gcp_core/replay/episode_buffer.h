@@ -29,6 +29,60 @@ struct Episode {
   bool absorbingAfter(int t) const { return !absorbing.empty() && absorbing[static_cast<std::size_t>(t)] != 0; }
 };
 
+/// A stored episode read in place from the buffer's storage, with Episode's fields; valid until the buffer next
+/// changes (add, load).
+struct EpisodeView {
+  using Cols = Eigen::Map<const Matrix>;
+  Cols obs, ag, actions, paths, bg, fg;
+  Eigen::Map<const Vector> env_goal;
+  const unsigned char* absorbing = nullptr;  ///< T flags, or nullptr where none is set
+  int substeps = 1;
+  bool env_terminal = false;
+  int length() const { return static_cast<int>(actions.cols()); }
+  auto path(int t) const { return paths.middleCols(static_cast<Eigen::Index>(t) * substeps, substeps); }
+  bool absorbingAfter(int t) const { return absorbing != nullptr && absorbing[t] != 0; }
+  /// A copy that owns its matrices.
+  Episode copy() const;
+};
+
+/// Episodes back to back in one block of floats, oldest first: each episode's matrices and nothing else, plus a
+/// 16-byte record. Dropping the oldest frees its floats at the front; when the newest does not fit at the end the
+/// stored ones move to the front, and the block grows (to a fortieth beyond what it must hold) only when they fill it.
+/// So the memory stays within a few percent of the floats stored, and does not grow once the buffer is full; a full
+/// buffer moves its floats once per fortieth of its capacity added.
+class EpisodeStore {
+ public:
+  EpisodeStore() = default;
+  EpisodeStore(const EpisodeStore&) = delete;
+  EpisodeStore& operator=(const EpisodeStore&) = delete;
+  ~EpisodeStore();
+  void push(const Episode& e);
+  void popFront();
+  void clear();
+  std::size_t size() const { return records_.size(); }
+  int length(std::size_t i) const { return records_[i].length; }
+  EpisodeView operator[](std::size_t i) const;
+  /// Floats allocated for the block (its capacity), and floats the stored episodes use.
+  std::size_t allocatedFloats() const { return size_; }
+  std::size_t usedFloats() const { return tail_ - head_; }
+
+ private:
+  struct Record {
+    std::size_t at;  ///< first float of the episode in the block
+    std::int32_t length;
+    std::int16_t substeps;
+    bool terminal, absorbing;
+  };
+  std::size_t floatsOf(const Record& r) const;
+  /// Room for n more floats at the end: move the stored episodes to the front, or grow.
+  void makeRoom(std::size_t n);
+
+  float* data_ = nullptr;
+  std::size_t size_ = 0, head_ = 0, tail_ = 0;
+  Eigen::Index obs_ = 0, goal_ = 0, action_ = 0;  ///< sizes of every stored episode (set by the first)
+  std::deque<Record> records_;
+};
+
 /// Builds an episode step by step.
 class EpisodeWriter {
  public:
@@ -77,7 +131,10 @@ class EpisodeBuffer {
   void add(Episode ep);
   long transitions() const { return transitions_; }
   std::size_t episodes() const { return episodes_.size(); }
-  const Episode& episode(std::size_t i) const { return episodes_[i]; }
+  /// Episode i (0: the oldest stored), read in place.
+  EpisodeView episode(std::size_t i) const { return episodes_[i]; }
+  /// The storage, for memory figures.
+  const EpisodeStore& store() const { return episodes_; }
 
   /// Every stored episode into a state file; load replaces the contents with them, checking each episode's shapes
   /// against the environment's sizes (what a resumed run samples from is what the interrupted one held).
@@ -99,7 +156,7 @@ class EpisodeBuffer {
   };
   /// A stored transition (episode, step): uniformly over transitions, or an episode first (her.sampling).
   std::pair<std::size_t, int> draw(Rng& rng) const;
-  Target target(const Episode& ep, int t, const Vector& bg, const Vector& fg) const;
+  Target target(const EpisodeView& ep, int t, const Vector& bg, const Vector& fg) const;
   /// bg' of the transitions `which` from one batched planner call; where the batch is refused, query by query, and
   /// the refused ones are added to `dropped`.
   void replan(const std::vector<Eigen::Index>& which, SampledGoals& sg, std::vector<Eigen::Index>& dropped) const;
@@ -109,8 +166,11 @@ class EpisodeBuffer {
   const Planner& planner_;
   AgentSpec spec_;
   HerConfig her_;
-  std::deque<Episode> episodes_;
-  std::vector<long> cumulative_;  ///< cumulative_[i] = transitions in episodes [0, i]
+  EpisodeStore episodes_;
+  /// cumulative_[i]: transitions ever stored up to the end of stored episode i (dropped ones included), so dropping
+  /// the oldest episode pops one entry.
+  std::deque<long> cumulative_;
+  long ever_ = 0, dropped_ = 0;  ///< transitions ever stored; of those, dropped with the oldest episodes
   long transitions_ = 0;
 };
 

@@ -26,11 +26,13 @@ class StateWriter {
   void bytes(const void* p, std::size_t n) { buf_.append(static_cast<const char*>(p), n); }
   void str(const std::string& s);
   /// rows, cols (int64), then the floats column by column.
-  void matrix(const Matrix& m);
+  void matrix(const Matrix& m) { matrix(m.rows(), m.cols(), m.data()); }
+  void matrix(const Eigen::Map<const Matrix>& m) { matrix(m.rows(), m.cols(), m.data()); }
   void vector(const Vector& v) { matrix(m(v)); }
   const std::string& data() const { return buf_; }
 
  private:
+  void matrix(Eigen::Index rows, Eigen::Index cols, const float* data);
   static Matrix m(const Vector& v) { return v; }
   std::string buf_;
 };
