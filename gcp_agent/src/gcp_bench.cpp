@@ -19,6 +19,7 @@
 #include "gcp_core/env/registry.h"
 #include "gcp_core/train/trainer.h"
 #include "gcp_core/util/allocator.h"
+#include "gcp_core/util/lanes.h"
 
 namespace {
 using namespace gcp;
@@ -116,8 +117,10 @@ double flopsOf(const std::vector<Product>& ps) {
   return f;
 }
 
-/// Products per second of the whole list with Eigen on `threads` threads (each product as Mlp computes it).
-double productListsPerSecond(const std::vector<Product>& ps, int threads, double budget) {
+/// Lists of products per second (each product as Mlp computes it) with Eigen on `threads` threads, each product
+/// split by Eigen; or, with `lanes`, half of the products (alternate ones) on each of two threads, each product
+/// single-threaded: the two ways two cores can run the same products.
+double productListsPerSecond(const std::vector<Product>& ps, int threads, double budget, bool lanes = false) {
   Eigen::setNbThreads(threads);
   std::vector<core::Matrix> a, b, c;
   for (const auto& p : ps) {
@@ -125,13 +128,15 @@ double productListsPerSecond(const std::vector<Product>& ps, int threads, double
     b.push_back(core::Matrix::Random(p.trans_b ? p.n : p.k, p.trans_b ? p.k : p.n));
     c.push_back(core::Matrix::Zero(p.m, p.n));
   }
-  return callsPerSecond(budget, [&] {
-    for (std::size_t i = 0; i < ps.size(); ++i) {
+  auto products = [&](std::size_t first, std::size_t stride) {
+    for (std::size_t i = first; i < ps.size(); i += stride) {
       if (ps[i].trans_a) c[i].noalias() = a[i].transpose() * b[i];
       else if (ps[i].trans_b) c[i].noalias() += a[i] * b[i].transpose();
       else c[i].noalias() = a[i] * b[i];
     }
-  });
+  };
+  if (!lanes) return callsPerSecond(budget, [&] { products(0, 1); });
+  return callsPerSecond(budget, [&] { core::inTwoLanes(true, [&] { products(0, 2); }, [&] { products(1, 2); }); });
 }
 
 /// Sac::update calls per second on a random batch of the given shape.
@@ -295,9 +300,13 @@ void updateRows(const std::string& env, int repeat, double budget) {
   for (int threads : {1, 2}) {
     const Stats u = measure(repeat, [&] { return updatesPerSecond(input, action, sac.hidden, batch, threads, budget); });
     const Stats g = measure(repeat, [&] { return productListsPerSecond(products, threads, budget) * gflop; });
-    char note[200];
-    std::snprintf(note, sizeof note, "%.3f GFLOP/update: %.0f GFLOP/s; Eigen's products alone %.0f GFLOP/s; ratio %.2f", gflop,
-                  u.median * gflop, g.median, u.median * gflop / g.median);
+    // on two threads the GEMM figure is the better of Eigen splitting each product and two lanes of whole products
+    const double lanes = threads > 1 ? measure(repeat, [&] { return productListsPerSecond(products, threads, budget, true) * gflop; }).median : 0;
+    const double gemm = std::max(g.median, lanes);
+    char note[240];
+    std::snprintf(note, sizeof note, "%.3f GFLOP/update: %.0f GFLOP/s; its products alone %.0f GFLOP/s (Eigen split %.0f%s); ratio %.2f",
+                  gflop, u.median * gflop, gemm, g.median, threads > 1 ? (", two lanes " + std::to_string(static_cast<int>(lanes + 0.5))).c_str() : "",
+                  u.median * gflop / gemm);
     row("SAC update, " + env, shape, threads, u, "updates/s", note);
   }
 }
