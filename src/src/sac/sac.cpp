@@ -82,7 +82,7 @@ Matrix Sac::actorOutputGrad(const Matrix& input, const Sample& s, float* loss) {
   const Eigen::RowVectorXf pick1 = (q1.array() <= q2.array()).cast<float>();
   Matrix dx1, dx2;
   inTwoLanes(twoLanes(), [&] { critics_[0].backward(Matrix(-pick1 / n), &dx1, false); },
-       [&] { critics_[1].backward(Matrix(-(1.0f - pick1.array()).matrix() / n), &dx2, false); });
+             [&] { critics_[1].backward(Matrix(-(1.0f - pick1.array()).matrix() / n), &dx2, false); });
   const Matrix dloss_da = dx1.bottomRows(action_dim_) + dx2.bottomRows(action_dim_);
   if (loss != nullptr) *loss = (alpha * s.log_prob.transpose().array() - q1.array().min(q2.array())).mean();
 
@@ -138,7 +138,7 @@ SacStats Sac::update(const SacBatch& b, Rng& rng) {
   // critic. Every quantity is the one the serial order computes: the critics' step comes before the actor's.
   Sample next, cur;
   inTwoLanes(twoLanes(), [&] { next = sampleWithNoise(b.next_input, next_eps, next_cache_); },
-       [&] { cur = sampleWithNoise(b.input, eps, actor_cache_); });
+             [&] { cur = sampleWithNoise(b.input, eps, actor_cache_); });
 
   // Critic target: r + gamma (1 - term) (min Q_targ(s', a') - alpha log pi(a'|s')); an m-step return has its
   // discounted reward sum in r, the state m steps on in s' and gamma^m in b.discount.
