@@ -395,3 +395,23 @@ TEST(EpisodeStoreTest, ReturnsWhatWasStoredAndStaysNearItsSize) {
   const Episode copied = store[3].copy();
   expectSame(store[3], copied);
 }
+
+// The oldest dropped, then an episode larger than all the room left: the stored ones move to the front before the
+// block grows, so the new one lands inside it.
+TEST(EpisodeStoreTest, GrowsAfterDroppingTheOldest) {
+  EpisodeStore store;
+  std::deque<Episode> kept;
+  for (int id = 0; id < 20; ++id) {
+    kept.push_back(numbered(id, 10, 1, false));
+    store.push(kept.back());
+  }
+  for (int i = 0; i < 15; ++i) {
+    kept.pop_front();
+    store.popFront();
+  }
+  kept.push_back(numbered(99, 400, 2, true));
+  store.push(kept.back());
+  ASSERT_EQ(store.size(), kept.size());
+  for (std::size_t i = 0; i < kept.size(); ++i) expectSame(store[i], kept[i]);
+  EXPECT_LE(store.usedFloats(), store.allocatedFloats());
+}

@@ -89,7 +89,7 @@ std::size_t EpisodeStore::floatsOf(const Record& r) const {
 
 void EpisodeStore::makeRoom(std::size_t n) {
   const std::size_t used = tail_ - head_;
-  if (head_ > 0 && used + n <= size_) {  // move the stored episodes to the front
+  if (head_ > 0) {  // move the stored episodes to the front (before any growth: the block then holds used + n)
     std::memmove(data_, data_ + head_, used * sizeof(float));
     for (Record& r : records_) r.at -= head_;
     head_ = 0;
@@ -114,6 +114,7 @@ void EpisodeStore::push(const Episode& e) {
   Record r{0, e.length(), static_cast<std::int16_t>(e.substeps), e.env_terminal, !e.absorbing.empty()};
   const std::size_t n = floatsOf(r);
   if (tail_ + n > size_) makeRoom(n);
+  if (tail_ + n > size_) throw std::logic_error("EpisodeStore::push: no room after makeRoom");
   r.at = tail_;
   float* p = data_ + tail_;
   for (const Matrix* m : {&e.obs, &e.ag, &e.actions, &e.paths, &e.bg, &e.fg}) p = std::copy_n(m->data(), m->size(), p);
