@@ -126,8 +126,8 @@ void EpisodeStore::push(const Episode& e) {
 
 void EpisodeStore::popFront() {
   records_.pop_front();
-  head_ = records_.empty() ? tail_ : records_.front().at;
   if (records_.empty()) head_ = tail_ = 0;
+  else head_ = records_.front().at;
 }
 
 void EpisodeStore::clear() {
@@ -155,12 +155,10 @@ EpisodeBuffer::EpisodeBuffer(long capacity, const Env& env, const Planner& plann
     : capacity_(capacity), env_(env), planner_(planner), spec_(spec), her_(her) {}
 
 void EpisodeBuffer::add(Episode ep) {
-  transitions_ += ep.length();
   episodes_.push(ep);
   ever_ += ep.length();
   cumulative_.push_back(ever_);
-  while (transitions_ > capacity_ && episodes_.size() > 1) {
-    transitions_ -= episodes_.length(0);
+  while (transitions() > capacity_ && episodes_.size() > 1) {
     dropped_ += episodes_.length(0);
     episodes_.popFront();
     cumulative_.pop_front();
@@ -184,7 +182,7 @@ void EpisodeBuffer::save(StateWriter& w) const {
 void EpisodeBuffer::load(StateReader& r) {
   episodes_.clear();
   cumulative_.clear();
-  transitions_ = ever_ = dropped_ = 0;
+  ever_ = dropped_ = 0;
   const auto n = r.count("replay episode count", static_cast<std::int64_t>(r.left()));
   const auto o = env_.obsDim(), g = env_.goalDim(), a = env_.actionDim();
   for (std::int64_t i = 0; i < n; ++i) {
@@ -214,7 +212,7 @@ std::pair<std::size_t, int> EpisodeBuffer::draw(Rng& rng) const {
     const auto e = static_cast<std::size_t>(rng.uniformInt(0, static_cast<long>(episodes_.size()) - 1));
     return {e, static_cast<int>(rng.uniformInt(0, episodes_.length(e) - 1))};
   }
-  const long flat = static_cast<long>(rng.uniformInt(0, transitions_ - 1));
+  const long flat = static_cast<long>(rng.uniformInt(0, transitions() - 1));
   const long at = flat + dropped_;  // counted from the first transition ever stored
   const auto e = static_cast<std::size_t>(std::upper_bound(cumulative_.begin(), cumulative_.end(), at) - cumulative_.begin());
   return {e, static_cast<int>(at - (e == 0 ? dropped_ : cumulative_[e - 1]))};
@@ -324,7 +322,7 @@ void EpisodeBuffer::replan(const std::vector<Eigen::Index>& which, SampledGoals&
 }
 
 SacBatch EpisodeBuffer::sample(int n, const InputBuilder& inputs, Rng& rng, SampledGoals* out) const {
-  if (transitions_ == 0) throw std::logic_error("sampling an empty replay buffer: collect episodes first (raise learning start)");
+  if (transitions() == 0) throw std::logic_error("sampling an empty replay buffer: collect episodes first (raise learning start)");
   const Eigen::Index g = env_.goalDim();
   SampledGoals sg;
   sg.bg.resize(g, n);

@@ -129,7 +129,7 @@ class EpisodeBuffer {
   EpisodeBuffer(long capacity, const Env& env, const Planner& planner, const AgentSpec& spec, const HerConfig& her);
 
   void add(Episode ep);
-  long transitions() const { return transitions_; }
+  long transitions() const { return ever_ - dropped_; }
   std::size_t episodes() const { return episodes_.size(); }
   /// Episode i (0: the oldest stored), read in place.
   EpisodeView episode(std::size_t i) const { return episodes_[i]; }
@@ -171,7 +171,6 @@ class EpisodeBuffer {
   /// the oldest episode pops one entry.
   std::deque<long> cumulative_;
   long ever_ = 0, dropped_ = 0;  ///< transitions ever stored; of those, dropped with the oldest episodes
-  long transitions_ = 0;
 };
 
 }  // namespace gcp::core
