@@ -214,22 +214,24 @@ double learningStepsPerSecond(const std::string& env, long steps, int threads) {
   return clock.rate();
 }
 
-/// Batches of 256 sampled per second from the buffer of a run of `fill` random steps; `queries`: planner calls
-/// per batch (bg' recomputed).
-double herBatchesPerSecond(const std::string& env, long fill, double budget, double* queries) {
-  double rate = 0;
+/// Milliseconds per batch of 256 sampled from the buffer of a run of `fill` random steps, measured `repeat` times on
+/// that one buffer; `queries`: planner calls per batch (bg' recomputed), over all of them.
+Stats herBatchMs(const std::string& env, long fill, int repeat, double budget, double* queries) {
+  Stats s;
   trainRun(env, fill, fill, 1, nullptr, [&](core::Trainer& t) {
     core::Rng rng(5);
     long q = 0, n = 0;
-    rate = callsPerSecond(budget, [&] {
-      core::SampledGoals sg;
-      t.buffer().sample(256, t.inputs(), rng, &sg);
-      q += sg.planner_queries;
-      ++n;
+    s = measure(repeat, [&] {
+      return 1000.0 / callsPerSecond(budget, [&] {
+        core::SampledGoals sg;
+        t.buffer().sample(256, t.inputs(), rng, &sg);
+        q += sg.planner_queries;
+        ++n;
+      });
     });
     *queries = static_cast<double>(q) / n;
   });
-  return rate;
+  return s;
 }
 
 /// A field of /proc/self/status in kB (VmRSS: resident now, VmHWM: the peak).
@@ -341,7 +343,7 @@ int main(int argc, char** argv) {
     for (const auto& e : envs) updateRows(e, repeat, budget);
     for (const auto& e : envs) {
       double q = 0;
-      const Stats s = measure(repeat, [&] { return 1000.0 / herBatchesPerSecond(e, 5000, budget, &q); });
+      const Stats s = herBatchMs(e, 5000, repeat, budget, &q);
       row("HER batch of 256 with its planner calls, " + e, "5000 stored steps", 1, s, "ms/batch", std::to_string(static_cast<int>(q + 0.5)) + " planner queries per batch", "%.3f");
     }
     for (const auto& e : envs) {
