@@ -18,6 +18,7 @@
   <arg name="config" default="none" doc="YAML file of overrides, keys as in config.yaml (what gcp_train reads with its config option)"/>
   <arg name="params" default="none" doc="YAML file of hyper-parameters loaded as the agent's private rosparams (rosparam load: sac: {gamma: 0.99} gives ~sac/gamma), keys as in config.yaml"/>
   <arg name="planner" default="local" doc="local: the planner of the same YAML inside agent_node (fastest: HER asks one batch per update); service: plans from planner_node"/>
+  <arg name="overlap_her" default="auto" doc="auto, on or off: complete each next HER batch (its planner calls) on a second thread during the update; the run is the same either way (auto: on with planner:=service, whose round trips it hides)"/>
   <arg name="transitions" default="false" doc="also write transitions.csv (every stored step) into the run folder"/>
   <arg name="planner_type" default="yaml" doc="yaml: the environment YAML's planner; or the name of another planner (the list: rosrun gcp_agent gcp_train --help, flag --planner; OMPL settings: the YAML's ompl section)"/>
   <arg name="record" default="false" doc="write a rosbag of record_topics into the run folder (rosbag play --clock BAG shows the run again in rviz)"/>
@@ -79,6 +80,7 @@
     <param name="planner" value="$(arg planner)"/>
     <param if="$(eval arg('planner_type') != 'yaml')" name="planner_type" value="$(arg planner_type)"/>
     <param name="transitions" value="$(arg transitions)"/>
+    <param name="overlap_her" value="$(arg overlap_her)"/>
     <param name="resume" value="$(arg resume)"/>
     <param name="force" value="$(arg force)"/>
     <param name="listeners" value="$(arg listeners)"/>

@@ -131,6 +131,7 @@ void train(ros::NodeHandle& nh, ros::NodeHandle& pnh, const std::string& planner
   core::RunOptions opt;
   opt.resume = resumeWanted(pnh, run);
   opt.overwrite = core::strictParam(pnh, "force", false);
+  opt.overlap = core::overlapFromName(core::strictParam<std::string>(pnh, "overlap_her", "auto"), "~overlap_her");
   const std::string saved = run + "/config.yaml";
   if (opt.resume && !std::filesystem::exists(saved)) throw core::UsageError("~resume: " + run + " has no config.yaml; is it a run folder?");
   core::TrainConfig cfg = opt.resume ? core::TrainConfig::fromYaml(core::loadYamlFile(saved))

@@ -28,16 +28,18 @@ std::string commandLine(int argc, char** argv) {
 int resume(const gcp::agent::Args& args, const std::string& command) {
   using namespace gcp;
   for (const auto& f : args.given())
-    if (f != "resume") throw core::UsageError("--resume continues a run as its config.yaml says; drop --" + f);
+    if (f != "resume" && f != "overlap-her") throw core::UsageError("--resume continues a run as its config.yaml says; drop --" + f);
   const std::string dir = args.get("resume");
   if (!std::ifstream(dir + "/config.yaml")) throw core::UsageError(dir + " has no config.yaml; is it a gcp_train run folder?");
   const auto cfg = core::TrainConfig::fromYaml(core::loadYamlFile(dir + "/config.yaml"));
+  const auto overlap = core::overlapFromName(args.get("overlap-her", "auto"), "--overlap-her");
   core::Trainer trainer(cfg);
   std::cout << "[gcp_train] resume " << dir << " | env " << cfg.env << " | agent " << cfg.agent << " | seed " << cfg.seed << " | steps "
             << cfg.steps << std::endl;
   core::RunOptions opt;
   opt.resume = true;
   opt.command = command;
+  opt.overlap = overlap;
   trainer.run(dir, std::cout, opt);
   std::cout << "[gcp_train] done: " << dir << "/eval.csv" << std::endl;
   return 0;
@@ -74,7 +76,10 @@ gcp::agent::Args parseArgs(int argc, char** argv) {
                                            {"resume", "DIR: continue the run in DIR from its resume.bin, as its config.yaml says (no other flag)"},
                                            {"config", "YAML file of overrides, keys as in config.yaml"},
                                            {"her", "same as --her-mode"},
-                                           {"planner", core::plannerNames() + " (default: the environment's planner.type)"}};
+                                           {"planner", core::plannerNames() + " (default: the environment's planner.type)"},
+                                           {"overlap-her", "auto, on or off: complete each next HER batch (its planner calls) on a second thread "
+                                                           "during the update; the run is the same either way (default auto: on only "
+                                                           "for a planner in another process)"}};
   std::map<std::string, std::string> switches{{"force", "replace the run already in --out (without it such a folder is refused)"},
                                               {"transitions", "also write transitions.csv, every stored step (default false)"}};
   for (const auto& p : core::trainParams()) {
@@ -142,6 +147,7 @@ int main(int argc, char** argv) {
     }
     if (args.has("resume")) return resume(args, commandLine(argc, argv));
     if (!args.has("out")) throw core::UsageError("--out DIR is required (the run folder to write)");
+    const auto overlap = core::overlapFromName(args.get("overlap-her", "auto"), "--overlap-her");
     const YAML::Node over = overridesOf(args);
     auto cfg = core::TrainConfig::resolve(args.get("env", "dubins_hallway"), args.get("agent", "gcp2"), over);
     core::selectPlanner(cfg.env_config, args.get("planner", ""));  // recorded in config.yaml with the environment
@@ -152,6 +158,7 @@ int main(int argc, char** argv) {
     opt.command = commandLine(argc, argv);
     opt.transitions = args.on("transitions");
     opt.overwrite = args.on("force");
+    opt.overlap = overlap;
     trainer.run(args.get("out"), std::cout, opt);
     std::cout << "[gcp_train] done: " << args.get("out") << "/eval.csv" << std::endl;
     return 0;

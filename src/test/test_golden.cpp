@@ -58,7 +58,8 @@ const Case kCases[] = {{"dubins_hallway", "gcp2"},  {"dubins_hallway", "gcp3"}, 
                        {"gc_humanoid_walk", "gcp2"}};
 
 /// file name -> hash for one short run of `c`.
-std::map<std::string, std::string> runHashes(const Case& c, int threads = 1, std::vector<int> hidden = {32, 32}) {
+std::map<std::string, std::string> runHashes(const Case& c, int threads = 1, std::vector<int> hidden = {32, 32},
+                                             RunOptions::Overlap overlap = RunOptions::Overlap::Auto) {
   YAML::Node over;
   over["threads"] = threads;
   over["seed"] = 7;
@@ -69,11 +70,13 @@ std::map<std::string, std::string> runHashes(const Case& c, int threads = 1, std
   over["sac"]["hidden"] = hidden;
   over["sac"]["batch_size"] = 32;
   const fs::path dir = fs::temp_directory_path() / ("gcp_golden_" + std::string(c.env) + "_" + c.agent + "_" + std::to_string(threads) + "_" +
+                                                 std::to_string(static_cast<int>(overlap)) + "_" +
                                                  std::to_string(::getpid()));
   fs::remove_all(dir);
   std::ostringstream log;
   RunOptions options;
   options.transitions = true;
+  options.overlap = overlap;
   Trainer(TrainConfig::resolve(c.env, c.agent, over)).run(dir.string(), log, options);
   std::map<std::string, std::string> h;
   for (const char* f : {"eval.csv", "transitions.csv", "checkpoint.bin", "best.bin", "config.yaml"}) h[f] = fnv1a(gcp::core::comparable(dir / f));
@@ -119,4 +122,19 @@ TEST(Golden, TwoThreadsGiveTheBytesOfOne) {
         EXPECT_EQ(two.at(file), hash) << c.env << " " << file << " differs between 1 and 2 threads";
       }
   }
+}
+
+// With overlap, each update's next batch is drawn before the update and completed on a second thread during it;
+// an episode stored in between rewinds the stream and draws it again. Episodes end every few steps here (Dubins
+// within 50) and the maze's 5-step targets call the planner inside the batch, so both paths are taken often.
+TEST(Golden, OverlappedBatchesGiveTheBytesOfSerialOnes) {
+  using O = RunOptions::Overlap;
+  for (const Case& c : {Case{"dubins_hallway", "gcp2"}, Case{"snake_maze5", "gcp2"}, Case{"gc_cartpole", "sac_her_seq"}})
+    for (const int threads : {1, 2}) {
+      const auto off = runHashes(c, threads, {32, 32}, O::Off), on = runHashes(c, threads, {32, 32}, O::On);
+      for (const auto& [file, hash] : off)
+        if (file != "config.yaml") {
+          EXPECT_EQ(on.at(file), hash) << c.env << " " << c.agent << " " << file << " on " << threads << " threads differs with overlap";
+        }
+    }
 }

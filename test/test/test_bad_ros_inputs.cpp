@@ -244,6 +244,7 @@ TEST(BadRosInputs, NodesStartedWithBadParametersStopWithExitCode2AndSayWhich) {
       {"gcp_agent agent_node", "_mode:=train _out:=" + run + " _config:=/nonexistent.yaml", "cannot read YAML file /nonexistent.yaml"},
       {"gcp_agent agent_node", "_mode:=train _out:=" + run + " _resume:=maybe", "~resume must be true, false or auto"},
       {"gcp_agent agent_node", "_mode:=train _out:=" + run + " _force:=maybe", "~force has the wrong type"},
+      {"gcp_agent agent_node", "_mode:=train _out:=" + run + " _overlap_her:=sometimes", "~overlap_her must be auto, on or off"},
       {"gcp_agent agent_node", "_mode:=train _out:=" + run + " _call_timeout:=-1", "must be > 0 seconds"},
       {"gcp_agent agent_node", "_mode:=train _out:=" + run + " _listeners:=many", "~listeners has the wrong type"},
       {"gcp_agent agent_node", "_mode:=train _out:=" + run + " _resume:=true", "has no config.yaml"},

@@ -23,6 +23,7 @@ class RosPlanner : public core::Planner {
   int goalDim() const override { return goal_dim_; }
   core::PlanResult plan(const Eigen::Ref<const core::Vector>& from, const Eigen::Ref<const core::Vector>& goal) const override;
   core::Matrix firstGoals(const core::Matrix& from, const core::Matrix& final_goals) const override;
+  bool remote() const override { return true; }
 
  private:
   int goal_dim_;

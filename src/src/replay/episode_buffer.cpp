@@ -322,16 +322,41 @@ void EpisodeBuffer::replan(const std::vector<Eigen::Index>& which, SampledGoals&
 }
 
 SacBatch EpisodeBuffer::sample(int n, const InputBuilder& inputs, Rng& rng, SampledGoals* out) const {
+  return complete(drawBatch(n, rng), inputs, out);
+}
+
+BatchDraws EpisodeBuffer::drawBatch(int n, Rng& rng) const {
   if (transitions() == 0) throw std::logic_error("sampling an empty replay buffer: collect episodes first (raise learning start)");
+  BatchDraws d;
+  d.episode.resize(n);
+  d.step.resize(n);
+  d.relabelled.resize(n);
+  d.bg.resize(env_.goalDim(), n);
+  d.fg.resize(env_.goalDim(), n);
+  for (int i = 0; i < n; ++i) {
+    const auto [e, t] = draw(rng);
+    const EpisodeView ep = episodes_[e];
+    Vector bg = ep.bg.col(t), fg = spec_.twoGoals() ? Vector(ep.fg.col(t)) : bg;
+    d.relabelled[i] = spec_.relabel(ep.ag, t, her_, rng, bg, fg);
+    d.episode[i] = static_cast<int>(e);
+    d.step[i] = t;
+    d.bg.col(i) = bg;
+    d.fg.col(i) = fg;
+  }
+  return d;
+}
+
+SacBatch EpisodeBuffer::complete(const BatchDraws& d, const InputBuilder& inputs, SampledGoals* out) const {
+  int n = static_cast<int>(d.episode.size());
   const Eigen::Index g = env_.goalDim();
   SampledGoals sg;
-  sg.bg.resize(g, n);
-  sg.fg.resize(g, n);
+  sg.bg = d.bg;
+  sg.fg = d.fg;
   sg.next_bg.resize(g, n);
-  sg.episode.resize(n);
-  sg.step.resize(n);
+  sg.episode = d.episode;
+  sg.step = d.step;
   sg.next_step.resize(n);
-  sg.relabelled.resize(n);
+  sg.relabelled = d.relabelled;
   SacBatch b;
   b.action.resize(env_.actionDim(), n);
   b.reward.resize(n);
@@ -341,21 +366,16 @@ SacBatch EpisodeBuffer::sample(int n, const InputBuilder& inputs, Rng& rng, Samp
   if (clip) b.target_max = Vector::Constant(n, std::numeric_limits<float>::infinity());
   std::vector<Eigen::Index> need_plan, dropped;
   for (int i = 0; i < n; ++i) {
-    const auto [e, t] = draw(rng);
-    const EpisodeView ep = episodes_[e];
-    Vector bg = ep.bg.col(t), fg = spec_.twoGoals() ? Vector(ep.fg.col(t)) : bg;
-    sg.relabelled[i] = spec_.relabel(ep.ag, t, her_, rng, bg, fg);
+    const EpisodeView ep = episodes_[static_cast<std::size_t>(d.episode[i])];
+    const int t = d.step[i];
+    const Vector bg = d.bg.col(i), fg = d.fg.col(i);
     const Target r = target(ep, t, bg, fg);
     b.reward[i] = r.ret;
     b.terminal[i] = r.terminal ? 1.f : 0.f;
     if (her_.n_step > 1) b.discount[i] = r.discount;
     if (clip) b.target_max[i] = bg == fg ? 1.f : her_.clip_all ? 2.f : b.target_max[i];
     b.action.col(i) = ep.actions.col(t);
-    sg.bg.col(i) = bg;
-    sg.fg.col(i) = fg;
     sg.next_bg.col(i) = r.next_bg;
-    sg.episode[i] = static_cast<int>(e);
-    sg.step[i] = t;
     sg.next_step[i] = r.next_step;
     if (r.replan) need_plan.push_back(i);
     if (!r.refused.empty()) dropped.push_back(i);

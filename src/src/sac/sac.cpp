@@ -5,6 +5,7 @@
 #include <cmath>
 #include <istream>
 #include <ostream>
+#include <stdexcept>
 
 namespace gcp::core {
 namespace {
@@ -127,12 +128,21 @@ float Sac::actorLoss(const Matrix& input, const Matrix& eps, bool grad, Vector* 
   return loss;
 }
 
-SacStats Sac::update(const SacBatch& b, Rng& rng) {
+SacStats Sac::update(const SacBatch& b, Rng& rng) { return update(b, drawNoise(b, rng)); }
+
+SacNoise Sac::drawNoise(const SacBatch& b, Rng& rng) const {
+  SacNoise n;
+  n.next = noise(b.next_input.cols(), rng);  // first: the order of the draws fixes the run
+  n.cur = noise(b.input.cols(), rng);
+  return n;
+}
+
+SacStats Sac::update(const SacBatch& b, const SacNoise& drawn) {
   SacStats st;
   const float alpha = this->alpha();
-  // the noise of the target's next actions, then of the actor's step: the order of the draws fixes the run
-  const Matrix next_eps = noise(b.next_input.cols(), rng);
-  const Matrix eps = noise(b.input.cols(), rng);
+  const Matrix &next_eps = drawn.next, &eps = drawn.cur;
+  if (next_eps.cols() != b.next_input.cols() || eps.cols() != b.input.cols() || eps.rows() != action_dim_ || next_eps.rows() != action_dim_)
+    throw std::invalid_argument("Sac::update: noise drawn for another batch size than the batch's");
 
   // Two lanes: the actor's passes at t + 1 and at t (the actor changes only at the end), then one lane per twin
   // critic. Every quantity is the one the serial order computes: the critics' step comes before the actor's.

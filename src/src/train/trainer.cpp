@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <future>
 #include <optional>
 #include <sstream>
 #include <utility>
@@ -108,6 +109,7 @@ std::optional<StateReader> Trainer::openFolder(const std::string& out, std::ostr
                                                TrainProgress& progress, EpisodeTally& tally) {
   log_ = &log;  // the run's log and prefix, for the steps below and the rest of the run
   log_prefix_ = options.log_prefix;
+  overlap_ = options.overlap == RunOptions::Overlap::On || (options.overlap == RunOptions::Overlap::Auto && policy_->planner().remote());
   if (options.resume) return restore(out, log, options.log_prefix, progress, tally);
   prepareFolder(out, options.overwrite);
   std::ofstream(fs::path(out) / "config.yaml") << config_.toYaml() << "\n";
@@ -167,6 +169,7 @@ StateReader Trainer::restore(const std::string& out, std::ostream& log, const st
 }
 
 void Trainer::saveResume(const std::string& out, const TrainProgress& progress, const EpisodeTally& tally, Logs& logs) {
+  dropPrefetch();
   StateWriter w;
   w.str(configText(config_));
   w.pod(static_cast<std::int64_t>(progress.step));
@@ -190,15 +193,40 @@ Vector Trainer::randomAction() {
 }
 
 void Trainer::learn(TrainCsv& csv, TrainProgress& progress) {
+  const int n = config_.sac.batch_size;
+  const InputBuilder& inputs = policy_->inputs();
   for (int u = 0; u < config_.updates_per_step; ++u) {
-    SampledGoals sg;
-    const SacBatch b = buffer_->sample(config_.sac.batch_size, policy_->inputs(), rngs_.learn, &sg);
-    for (const auto& m : sg.refusals) noteRefusal("HER's bg' (the sample is dropped from its batch)", m);
-    if (b.input.cols() == 0) continue;  // every sample refused
-    const SacStats st = policy_->sac().update(b, rngs_.learn);
-    csv.update(st, sg, config_.sac.batch_size);
+    Batch batch;
+    if (prefetch_) {
+      batch = std::move(prefetch_->batch);
+      prefetch_.reset();
+    } else {
+      batch.b = buffer_->sample(n, inputs, rngs_.learn, &batch.sg);
+    }
+    for (const auto& m : batch.sg.refusals) noteRefusal("HER's bg' (the sample is dropped from its batch)", m);
+    if (batch.b.input.cols() == 0) continue;  // every sample refused
+    // the stream's order is that of the serial loop: this batch, this update's noise, the next batch
+    const SacNoise noise = policy_->sac().drawNoise(batch.b, rngs_.learn);
+    std::future<Batch> next;
+    Rng before = rngs_.learn;
+    if (overlap_) {
+      next = std::async(std::launch::async, [this, &inputs, draws = buffer_->drawBatch(n, rngs_.learn)] {
+        Batch x;
+        x.b = buffer_->complete(draws, inputs, &x.sg);
+        return x;
+      });
+    }
+    const SacStats st = policy_->sac().update(batch.b, noise);
+    if (next.valid()) prefetch_ = Prefetch{before, next.get()};  // done before the step goes on to use the planner
+    csv.update(st, batch.sg, n);
     progress.last_update = st;
   }
+}
+
+void Trainer::dropPrefetch() {
+  if (!prefetch_) return;
+  rngs_.learn = prefetch_->before;
+  prefetch_.reset();
 }
 
 void Trainer::finishEpisode(const EpisodeTally& tally, const EpisodeDriver& driver, EpisodeWriter& writer, TrainCsv& csv,
@@ -209,6 +237,7 @@ void Trainer::finishEpisode(const EpisodeTally& tally, const EpisodeDriver& driv
     csv.refusal();
   }
   csv.episode(tally.ret, tally.success, tally.steps, driver.tracker().switches());
+  dropPrefetch();  // drawn from the buffer without this episode
   buffer_->add(writer.finish());
 }
 
@@ -241,6 +270,13 @@ void Trainer::noteRefusal(const std::string& kind, const std::string& message) {
   if (!refusal_kinds_.insert(kind).second || log_ == nullptr) return;
   *log_ << "[" << log_prefix_ << "] warning: the planner refused " << kind << ": " << message
         << " (counted in train.csv, planner_refusals; only the first of each kind is logged)" << std::endl;
+}
+
+RunOptions::Overlap overlapFromName(const std::string& name, const std::string& what) {
+  if (name == "auto") return RunOptions::Overlap::Auto;
+  if (name == "on") return RunOptions::Overlap::On;
+  if (name == "off") return RunOptions::Overlap::Off;
+  throw UsageError(what + " must be auto, on or off, not '" + name + "'");
 }
 
 void EpisodeTally::start(EpisodeDriver& driver, EpisodeWriter& writer, Rng& draw) {

@@ -30,6 +30,10 @@ class Planner {
   /// First goal of each plan for many queries at once (one call per batch; columns are queries).
   /// Throws PlanRefused if any query has no plan (plan() says which).
   virtual Matrix firstGoals(const Matrix& from, const Matrix& final_goals) const;
+  /// True where the answers come from another process (planner_node's services): a trainer then completes each
+  /// HER batch, planner calls included, during the update before (RunOptions::overlap), so the round trips cost
+  /// no time.
+  virtual bool remote() const { return false; }
 };
 
 }  // namespace gcp::core

@@ -118,6 +118,15 @@ struct SampledGoals {
   std::vector<std::string> refusals;
 };
 
+/// The random part of a batch: which stored transitions, with their goals after relabelling. Drawing it is all
+/// of a batch's use of the random stream; completing it (rewards, the planner's bg', network inputs) uses none,
+/// so it can be done on another thread, overlapped with the update before it (Trainer::learn).
+struct BatchDraws {
+  std::vector<int> episode, step;
+  std::vector<bool> relabelled;
+  Matrix bg, fg;  ///< goal_dim x B
+};
+
 /// True where `to_goal` points more than 120 degrees away from `motion`: reaching the goal means turning round
 /// (a turn into a side corridor is 90 degrees). False when either is zero.
 bool goalBehind(const Eigen::Ref<const Vector>& to_goal, const Eigen::Ref<const Vector>& motion);
@@ -141,8 +150,14 @@ class EpisodeBuffer {
   void save(StateWriter& w) const;
   void load(StateReader& r);
 
-  /// Sample B transitions uniformly; relabel, recompute r / term / bg' (one batched planner call).
+  /// Sample B transitions uniformly; relabel, recompute r / term / bg' (one batched planner call):
+  /// complete(drawBatch(batch_size, rng), ...).
   SacBatch sample(int batch_size, const InputBuilder& inputs, Rng& rng, SampledGoals* goals = nullptr) const;
+  /// The draws of a batch of B samples (transitions, relabelling), as sample() makes them.
+  BatchDraws drawBatch(int batch_size, Rng& rng) const;
+  /// The batch of `draws`: targets, bg' (the planner's calls), inputs. Reads the buffer and calls the planner;
+  /// changes nothing, and draws nothing.
+  SacBatch complete(const BatchDraws& draws, const InputBuilder& inputs, SampledGoals* goals = nullptr) const;
 
  private:
   /// The TD target of one sampled transition: the (n-step) reward sum, its discount, whether it ends, the state and

@@ -22,6 +22,12 @@ struct SacStats {
   float critic_loss = 0, actor_loss = 0, alpha = 0, entropy = 0, q_mean = 0;
 };
 
+/// The Gaussian noise of one update: of the target's next actions (action_dim x B'), then of the actor's step
+/// (action_dim x B), drawn in that order.
+struct SacNoise {
+  Matrix next, cur;
+};
+
 /// Soft Actor-Critic: twin critics with Polyak targets, tanh-squashed Gaussian actor, learned temperature.
 class Sac {
  public:
@@ -31,8 +37,12 @@ class Sac {
   Matrix act(const Matrix& input, bool deterministic, Rng& rng);
   /// Minimum of the twin critics Q(s, a) for a batch.
   Vector q(const Matrix& input, const Matrix& action);
-  /// One gradient step on critics, actor and temperature, then the target update.
+  /// One gradient step on critics, actor and temperature, then the target update: update(batch, drawNoise(...)).
   SacStats update(const SacBatch& batch, Rng& rng);
+  /// All an update takes from the random stream, for a batch of `batch`'s sizes.
+  SacNoise drawNoise(const SacBatch& batch, Rng& rng) const;
+  /// The update with its noise drawn beforehand.
+  SacStats update(const SacBatch& batch, const SacNoise& drawn);
 
   float alpha() const { return std::exp(log_alpha_); }
   /// The entropy the temperature is tuned towards: target_entropy_per_dim x dim(A).

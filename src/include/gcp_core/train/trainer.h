@@ -46,7 +46,14 @@ struct RunOptions {
   bool overwrite = false;
   /// What started this session, for meta.yaml (gcp_train's command line, agent_node's node).
   std::string command;
+  /// Draw each update's next HER batch before the update and complete it (rewards, the planner's bg', inputs) on a
+  /// second thread while the update runs. The run is the same, byte for byte, either way. Auto: where the
+  /// planner answers from another process (Planner::remote()), whose round trips it then hides.
+  enum class Overlap { Auto, On, Off } overlap = Overlap::Auto;
 };
+
+/// RunOptions::Overlap from its name (auto, on, off); otherwise UsageError naming `what` (the flag or parameter).
+RunOptions::Overlap overlapFromName(const std::string& name, const std::string& what);
 
 /// Format version of resume.bin.
 constexpr std::uint32_t kResumeVersion = 1;
@@ -84,6 +91,21 @@ class Trainer {
   Vector randomAction();
   /// updates_per_step SAC updates on HER-relabelled batches, logged to train.csv.
   void learn(TrainCsv& csv, TrainProgress& progress);
+  /// A batch for the update, with what it sampled.
+  struct Batch {
+    SacBatch b;
+    SampledGoals sg;
+  };
+  /// The next update's batch, drawn and completed during the update before (RunOptions::overlap), with the
+  /// learning stream as it was before its draws.
+  struct Prefetch {
+    Rng before;
+    Batch batch;
+  };
+  /// Forget the prefetched batch and rewind the learning stream to before its draws: the buffer is about to
+  /// change (the batch would have been drawn from the new one), or the streams are saved (a resumed run has no
+  /// prefetched batch).
+  void dropPrefetch();
   void finishEpisode(const EpisodeTally& tally, const EpisodeDriver& driver, EpisodeWriter& writer, TrainCsv& csv,
                      TrainProgress& progress);
   /// A training episode's start; where the planner refuses its start and goal, noted, and another is drawn.
@@ -112,6 +134,8 @@ class Trainer {
   std::ostream* log_ = nullptr;  ///< run()'s log, for warnings
   std::string log_prefix_;
   std::set<std::string> refusal_kinds_;  ///< kinds of refusal already logged
+  bool overlap_ = false;                 ///< RunOptions::overlap, resolved
+  std::optional<Prefetch> prefetch_;
 };
 
 /// One training run into the folder `out`: what gcp_train does, and agent_node's train mode through ROS
