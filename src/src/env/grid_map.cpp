@@ -32,16 +32,6 @@ GridMap::GridMap(const std::string& ascii, double cell_size) : cell_(cell_size) 
   for (int r = rows_ - 1; r >= 0; --r) cells_ += lines[r];
 }
 
-bool GridMap::wallCell(int cx, int cy) const {
-  if (cx < 0 || cy < 0 || cx >= cols_ || cy >= rows_) return true;
-  return cells_[static_cast<std::size_t>(cy) * cols_ + cx] == '#';
-}
-
-bool GridMap::free(double x, double y) const {
-  if (!inside(x, y)) return false;
-  return !wallCell(static_cast<int>(std::floor(x / cell_)), static_cast<int>(std::floor(y / cell_)));
-}
-
 bool GridMap::freeWithMargin(double x, double y, double margin) const {
   if (!free(x, y)) return false;
   static const double d = std::sqrt(0.5);

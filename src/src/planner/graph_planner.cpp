@@ -190,13 +190,18 @@ namespace {
 /// hallway keeps its junction waypoints rather than one segment from start to goal.
 constexpr double kOffGraphCost = 1e-4;
 
+/// A point of the plane: fixed size, so the many points a query makes take no heap allocation.
+using P2 = Eigen::Vector2f;
+
 /// The nearest point of the segment a-b that `p` sees along a wall-free straight line: the foot of the
 /// perpendicular where it is visible, else the nearest visible of 33 evenly spaced points. False if none.
-bool nearestVisibleOnEdge(const GridMap& map, const Vector& p, const Vector& a, const Vector& b, Vector* out) {
-  const Vector ab = b - a;
+bool nearestVisibleOnEdge(const GridMap& map, const P2& p, const P2& a, const P2& b, P2* out) {
+  const P2 ab = b - a;
   const double len2 = ab.squaredNorm();
   const double t = len2 > 0 ? std::clamp(static_cast<double>((p - a).dot(ab)) / len2, 0.0, 1.0) : 0.0;
-  Vector foot = a + ab * static_cast<float>(t);
+  // a + ab t with one rounding per coordinate, as the dynamic-size expression was compiled: the same plans
+  const float tf = static_cast<float>(t);
+  const P2 foot(std::fma(ab[0], tf, a[0]), std::fma(ab[1], tf, a[1]));
   if (map.segmentFree(p[0], p[1], foot[0], foot[1])) {
     *out = foot;
     return true;
@@ -204,7 +209,8 @@ bool nearestVisibleOnEdge(const GridMap& map, const Vector& p, const Vector& a, 
   constexpr int kSamples = 32;
   double best = kInf;
   for (int k = 0; k <= kSamples; ++k) {
-    const Vector q = a + ab * (static_cast<float>(k) / kSamples);
+    const float tk = static_cast<float>(k) / kSamples;
+    const P2 q(std::fma(ab[0], tk, a[0]), std::fma(ab[1], tk, a[1]));
     const double d = (q - p).norm();
     if (d < best && map.segmentFree(p[0], p[1], q[0], q[1])) {
       best = d;
@@ -218,28 +224,28 @@ bool nearestVisibleOnEdge(const GridMap& map, const Vector& p, const Vector& a, 
 /// the point where it joins the graph (the node itself when it connects straight to the node).
 struct Access {
   double len = kInf, off = 0;
-  Vector via;
+  P2 via = P2::Zero();
   double score() const { return len + kOffGraphCost * off; }
 };
 
 /// How a query point joins the graph: the nearest point of each edge it sees (if it sees one), and the cheapest
 /// access to each node, straight or along an edge it sees.
 struct Joins {
-  std::vector<Vector> on_edge;
+  std::vector<P2> on_edge;
   std::vector<bool> sees_edge;
   std::vector<Access> node;
 };
 
-Joins joinsOf(const GridMap& map, const Matrix& nodes, const std::vector<std::pair<int, int>>& edges, const Vector& p) {
+Joins joinsOf(const GridMap& map, const Matrix& nodes, const std::vector<std::pair<int, int>>& edges, const P2& p) {
   Joins j;
-  j.on_edge.resize(edges.size());
+  j.on_edge.resize(edges.size(), P2::Zero());
   j.sees_edge.resize(edges.size());
   j.node.resize(static_cast<std::size_t>(nodes.cols()));
-  auto offer = [](Access& acc, double len, double off, const Vector& via) {
+  auto offer = [](Access& acc, double len, double off, const P2& via) {
     if (len + kOffGraphCost * off < acc.score()) acc = Access{len, off, via};
   };
   for (Eigen::Index i = 0; i < nodes.cols(); ++i) {
-    const Vector node = nodes.col(i);
+    const P2 node = nodes.col(i);
     if (map.segmentFree(p[0], p[1], node[0], node[1])) offer(j.node[i], (node - p).norm(), (node - p).norm(), node);
   }
   for (std::size_t e = 0; e < edges.size(); ++e) {
@@ -247,7 +253,7 @@ Joins joinsOf(const GridMap& map, const Matrix& nodes, const std::vector<std::pa
     j.sees_edge[e] = nearestVisibleOnEdge(map, p, nodes.col(a), nodes.col(b), &j.on_edge[e]);
     if (!j.sees_edge[e]) continue;
     for (const int end : {a, b}) {
-      const Vector node = nodes.col(end);
+      const P2 node = nodes.col(end);
       offer(j.node[end], (j.on_edge[e] - p).norm() + (node - j.on_edge[e]).norm(), (j.on_edge[e] - p).norm(), j.on_edge[e]);
     }
   }
@@ -277,7 +283,7 @@ Through throughGraph(const Joins& s, const Joins& g, const std::vector<double>& 
 
 Matrix GraphPlanner::routeByEdges(const Eigen::Ref<const Vector>& from_ref, const Eigen::Ref<const Vector>& goal_ref,
                                   std::string* why) const {
-  const Vector from = from_ref, goal = goal_ref;
+  const P2 from = from_ref, goal = goal_ref;
   const Joins s = joinsOf(map_, nodes_, edges_, from), g = joinsOf(map_, nodes_, edges_, goal);
   // the best of: directly; along one edge (joining and leaving it); through the graph between two nodes
   double best = kInf;

@@ -1,4 +1,5 @@
 #pragma once
+#include <cmath>
 #include <string>
 
 #include "gcp_core/util/rng.h"
@@ -15,7 +16,9 @@ class GridMap {
 
   bool inside(double x, double y) const { return x >= 0 && y >= 0 && x < width() && y < height(); }
   /// True where (x, y) is inside the map and not in a wall cell.
-  bool free(double x, double y) const;
+  bool free(double x, double y) const {
+    return inside(x, y) && !wallCell(static_cast<int>(std::floor(x / cell_)), static_cast<int>(std::floor(y / cell_)));
+  }
   /// True where (x, y) is free and every point within `margin` (checked on 8 directions) is free too.
   bool freeWithMargin(double x, double y, double margin) const;
   /// A point drawn uniformly over the map until one keeps `margin` from walls (freeWithMargin); throws
@@ -33,7 +36,9 @@ class GridMap {
   int rows() const { return rows_; }
   int cols() const { return cols_; }
   /// Wall test by cell index (column from the left, row from the bottom); outside counts as wall.
-  bool wallCell(int cx, int cy) const;
+  bool wallCell(int cx, int cy) const {
+    return cx < 0 || cy < 0 || cx >= cols_ || cy >= rows_ || cells_[static_cast<std::size_t>(cy) * cols_ + cx] == '#';
+  }
 
  private:
   int rows_ = 0, cols_ = 0;
