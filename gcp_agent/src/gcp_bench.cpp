@@ -174,51 +174,27 @@ double simStepsPerSecond(const std::string& name, double budget) {
   return steps / seconds(t0);
 }
 
-/// A gcp2 run of `steps` steps of which `random` are random, in a temporary folder, seen by `observer`.
-void trainRun(const std::string& env, long steps, long random, int threads, core::TrainObserver* observer,
-              const std::function<void(core::Trainer&)>& after = {}) {
+/// A gcp2 run of `steps` steps of which `random` are random, in a temporary folder; then `after` on its trainer.
+void trainRun(const std::string& env, long steps, long random, const std::function<void(core::Trainer&)>& after) {
   YAML::Node over;
   over["steps"] = steps;
   over["random_steps"] = random;
   over["eval_every"] = steps;
   over["eval_episodes"] = 1;
-  over["threads"] = threads;
   over["progress_seconds"] = 86400;  // no progress line within a benchmark run (the largest period allowed)
   core::Trainer t(core::TrainConfig::resolve(env, "gcp2", over));
   const auto dir = std::filesystem::temp_directory_path() / ("gcp_bench_" + std::to_string(::getpid()));
   std::ostringstream sink;
-  core::RunOptions options;
-  options.observer = observer;
-  t.run(dir.string(), sink, options);
-  if (after) after(t);
+  t.run(dir.string(), sink);
+  after(t);
   std::filesystem::remove_all(dir);
-}
-
-/// Clocks the steps from `from` to `to` of a run (every step's update and simulation; no evaluation in between).
-struct StepClock : core::TrainObserver {
-  long from, to;
-  Clock::time_point t0, t1;
-  StepClock(long a, long b) : from(a), to(b) {}
-  void onStep(const core::TrainProgress& p) override {
-    if (p.step == from) t0 = Clock::now();
-    if (p.step == to) t1 = Clock::now();
-  }
-  double rate() const { return (to - from) / std::chrono::duration<double>(t1 - t0).count(); }
-};
-
-/// Training steps/s of the learning phase: `steps` steps after 300 random ones and the first episode's end.
-double learningStepsPerSecond(const std::string& env, long steps, int threads) {
-  const long warm = 300, skip = 50;
-  StepClock clock(warm + skip, warm + skip + steps);
-  trainRun(env, clock.to + 1, warm, threads, &clock);
-  return clock.rate();
 }
 
 /// Milliseconds per batch of 256 sampled from the buffer of a run of `fill` random steps, measured `repeat` times on
 /// that one buffer; `queries`: planner calls per batch (bg' recomputed), over all of them.
 Stats herBatchMs(const std::string& env, long fill, int repeat, double budget, double* queries) {
   Stats s;
-  trainRun(env, fill, fill, 1, nullptr, [&](core::Trainer& t) {
+  trainRun(env, fill, fill, [&](core::Trainer& t) {
     core::Rng rng(5);
     long q = 0, n = 0;
     s = measure(repeat, [&] {
@@ -262,7 +238,7 @@ double storedBytes(const core::EpisodeBuffer& buffer) {
 /// (the heap it takes against the bytes of its matrices), then as many again and half as many more, the oldest
 /// dropped (the process's resident memory after each: flat once the buffer is full).
 void rssRow(const std::string& env, long capacity) {
-  trainRun(env, 20000, 20000, 1, nullptr, [&](core::Trainer& t) {
+  trainRun(env, 20000, 20000, [&](core::Trainer& t) {
     core::EpisodeBuffer buffer(capacity, t.evalEnv(), t.planner(), t.spec(), t.config().her);
     const double heap0 = heapInUse();
     auto fill = [&](long n) {
@@ -320,10 +296,10 @@ int main(int argc, char** argv) {
     const agent::Args args(argc, argv,
                            {{"repeat", "measurements per row, summarised as min / median / max (default 5)"},
                             {"seconds", "seconds per measurement of the rate rows (default 1)"},
-                            {"steps", "learning-phase steps per measurement, Dubins and Cartpole; a fifth on SnakeMaze5, a tenth on Humanoid (default 2000)"},
                             {"env", "only this environment (default: all)"},
                             {"rss", "ENV: instead, the replay memory row of ENV at 1M transitions"}},
-                           "usage: gcp_bench [--repeat N] [--seconds S] [--steps N] [--env NAME] | --rss ENV");
+                           "usage: gcp_bench [--repeat N] [--seconds S] [--env NAME] | --rss ENV\n"
+                           "(the learning phase of whole runs at two revisions: scripts/bench)");
     if (args.help()) {
       std::cout << args.usage();
       return 0;
@@ -334,8 +310,7 @@ int main(int argc, char** argv) {
     }
     const int repeat = static_cast<int>(args.getLong("repeat", 5));
     const double budget = std::stod(args.get("seconds", "1"));
-    const long steps = args.getLong("steps", 2000);
-    if (repeat < 1 || !(budget > 0) || steps < 100) throw core::UsageError("--repeat must be >= 1, --seconds > 0 and --steps >= 100");
+    if (repeat < 1 || !(budget > 0)) throw core::UsageError("--repeat must be >= 1 and --seconds > 0");
     std::vector<std::string> envs = core::environmentNames();
     if (args.has("env")) envs = {args.get("env")};
     std::printf("| benchmark | shape | threads | min | median | max | unit | note |\n|---|---|---|---|---|---|---|---|\n");
@@ -345,13 +320,6 @@ int main(int argc, char** argv) {
       double q = 0;
       const Stats s = herBatchMs(e, 5000, repeat, budget, &q);
       row("HER batch of 256 with its planner calls, " + e, "5000 stored steps", 1, s, "ms/batch", std::to_string(static_cast<int>(q + 0.5)) + " planner queries per batch", "%.3f");
-    }
-    for (const auto& e : envs) {
-      const long n = e == "snake_maze5" ? steps / 5 : e == "gc_humanoid_walk" ? steps / 10 : steps;
-      const auto cfg = core::TrainConfig::resolve(e, "gcp2", YAML::Node());
-      for (int threads : {1, 2})
-        row("gcp_train learning phase, " + e + " gcp2, 1 update/step", shapeOf(cfg.sac.hidden) + " batch " + std::to_string(cfg.sac.batch_size), threads,
-            measure(repeat, [&] { return learningStepsPerSecond(e, n, threads); }), "steps/s", std::to_string(n) + " steps");
     }
     return 0;
   });
