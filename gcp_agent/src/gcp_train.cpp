@@ -73,7 +73,7 @@ gcp::agent::Args parseArgs(int argc, char** argv) {
   using namespace gcp;
   // one flag per hyper-parameter of core::trainParams() (--steps, --sac-gamma, --her-mode, ...), beside the run's own
   std::map<std::string, std::string> flags{{"out", "run folder to write (required unless --resume)"},
-                                           {"resume", "DIR: continue the run in DIR from its resume.bin, as its config.yaml says (no other flag)"},
+                                           {"resume", "DIR: continue the run in DIR from its resume.bin, as its config.yaml says (no other flag but --overlap-her)"},
                                            {"config", "YAML file of overrides, keys as in config.yaml"},
                                            {"her", "same as --her-mode"},
                                            {"planner", core::plannerNames() + " (default: the environment's planner.type)"},

@@ -31,8 +31,7 @@ class Planner {
   /// Throws PlanRefused if any query has no plan (plan() says which).
   virtual Matrix firstGoals(const Matrix& from, const Matrix& final_goals) const;
   /// True where the answers come from another process (planner_node's services): a trainer then completes each
-  /// HER batch, planner calls included, during the update before (RunOptions::overlap), so the round trips cost
-  /// no time.
+  /// HER batch, planner calls included, during the update before (RunOptions::overlap), which hides the round trips.
   virtual bool remote() const { return false; }
 };
 
