@@ -1,0 +1,31 @@
+# The paper's Tables 1-4 on Dubins Hallway, SnakeMaze5 and GC-Cartpole (issue 15): every agent of the tables, each
+# environment's budget long enough for the slowest agent the paper reports (Dubins: GCP-final reaches 99% at 124.7k
+# +- 25.0k; SnakeMaze5: GCP-final w/o bg at 89.5k +- 25.2k; Cartpole: SAC+HER at 100.3k +- 30.6k), ten seeds for
+# GCP-2, GCP-final, SAC+HER and SAC+HER+SEQ on Dubins and Cartpole, five for every other cell.
+#   scripts/sweep src/config/sweeps/reproduction.yaml                     # this machine, resumable
+#   scripts/sweep src/config/sweeps/reproduction.yaml --backend slurm     # a Slurm cluster (shared file system)
+# SAC+HER's discount is the environment's sac_her_gamma (0.995 on SnakeMaze5 and Cartpole, paper A.3).
+# GC-Humanoid-Walk's paper-size grid is humanoid_paper.yaml.
+runs: runs/reproduction
+cells:
+  - env: dubins_hallway
+    agents: [gcp2, gcp_final, sac_her, sac_her_seq]
+    seeds: 0-9
+    steps: 200000
+  - env: dubins_hallway
+    agents: [gcp3, gcp4, gcp2_no_bg_her, gcp2_no_fg_her, gcp_final_no_bg_her, gcp_final_no_fg_her]
+    seeds: 0-4
+    steps: 200000
+  - env: gc_cartpole
+    agents: [gcp2, gcp_final, sac_her, sac_her_seq]
+    seeds: 0-9
+    steps: 200000
+  - env: gc_cartpole
+    agents: [gcp3, gcp4, gcp2_no_bg_her, gcp2_no_fg_her, gcp_final_no_bg_her, gcp_final_no_fg_her]
+    seeds: 0-4
+    steps: 200000
+  - env: snake_maze5
+    agents: [gcp2, gcp3, gcp4, gcp_final, sac_her, sac_her_seq, gcp2_no_bg_her, gcp2_no_fg_her, gcp_final_no_bg_her,
+             gcp_final_no_fg_her]
+    seeds: 0-4
+    steps: 150000
