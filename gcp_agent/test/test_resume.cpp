@@ -56,7 +56,7 @@ class Resume : public ::testing::Test {
   /// Every file of an uninterrupted run that a resumed one must reproduce (checkpoint.bin: the final networks;
   /// resume.bin records train.csv's size, which its wall-clock column changes).
   static void expectSameRun(const fs::path& a, const fs::path& b) {
-    for (const char* f : {"config.yaml", "eval.csv", "transitions.csv", "checkpoint.bin", "best.bin"})
+    for (const char* f : {"config.yaml", "eval.csv", "value.csv", "transitions.csv", "checkpoint.bin", "best.bin"})
       EXPECT_TRUE(gcp::core::comparable(a / f) == gcp::core::comparable(b / f)) << f << " of " << b << " differs from the uninterrupted run's";
     EXPECT_EQ(withoutWallClock(a / "train.csv"), withoutWallClock(b / "train.csv"));
   }

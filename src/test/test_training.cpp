@@ -2,6 +2,8 @@
 // complete, and its checkpoint evaluates to the figure the run logged.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -75,7 +77,61 @@ TEST(Training, CheckpointReproducesTheLastEvaluation) {
   EXPECT_EQ(s.episodes, 50);  // 5 goals x 10 episodes of the stochastic policy
   EXPECT_EQ(det.episodes, 5);  // once each: the car and the mean action are deterministic
   EXPECT_EQ(last.substr(last.size() - tail.str().size()), tail.str()) << last;
+  // value.csv: one row per deterministic episode of each evaluation (0, 500, 1000, 1500 x 5 goals); the checkpoint
+  // gives its last five rows again
+  std::istringstream values(gcp::core::readFile(d / "value.csv"));
+  std::string line;
+  std::getline(values, line);
+  EXPECT_EQ(line, "step,case,episode,value_s0,mc_return");
+  std::vector<std::string> rows;
+  while (std::getline(values, line)) rows.push_back(line);
+  ASSERT_EQ(rows.size(), 20u);
+  ASSERT_EQ(det.value0.size(), 5u);
+  auto g6 = [](float v) {  // the files' number format
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.6g", static_cast<double>(v));
+    return std::string(buf);
+  };
+  for (int c = 0; c < 5; ++c) {
+    EXPECT_EQ(rows[15 + c], "1500," + std::to_string(c) + ",0," + g6(det.value0[c]) + "," + g6(det.mc_return[c]));
+    EXPECT_TRUE(std::isfinite(det.value0[c]));
+    EXPECT_GE(det.mc_return[c], 0.f);  // GCP-2 on Dubins: at most its two conditioning goals pay before fg_0 ends it
+    EXPECT_LE(det.mc_return[c], 2.f);
+  }
   fs::remove_all(d);
+}
+
+// The value check of the paper's Figure 4(b) and 12: an episode's return counts the agent's rewards until the goal it
+// was conditioned on at the start ends it, and its value is the critic's at the start.
+TEST(Evaluation, ValueCheckReturnEndsAtTheStartsFinalGoal) {
+  Trainer t(tiny("gcp2", 1));
+  Env& env = t.evalEnv();
+  const EvalCase first = env.evalCases()[0];
+  const float th = first.start[2];
+  EvalCase near = first;  // a goal 0.06 ahead: reached in the first step whatever the turn, which ends the episode
+  near.goal = (Vector(2) << first.start[0] + 0.06f * std::cos(th), first.start[1] + 0.06f * std::sin(th)).finished();
+  Rng rng(3);
+  const EpisodeOutcome o = runEpisode(env, t.policy(), near, rng, true, true);
+  EXPECT_TRUE(o.success);
+  EXPECT_EQ(o.steps, 1);
+  EXPECT_FLOAT_EQ(o.mc_return, 1.f);  // gamma^0 x 1, and nothing after the terminal
+  ASSERT_EQ(o.trajectory.cols(), 1);
+  EXPECT_EQ(o.value0, o.trajectory(o.trajectory.rows() - 1, 0));  // min Q of the first action, as recorded
+  // 0.25 ahead: out of reach in one step (0.125), within 0.1 during the second whatever the turns (the tightest
+  // turn, radius 0.4, passes 0.089 from it): one reward, discounted once
+  EvalCase two = first;
+  two.goal = (Vector(2) << first.start[0] + 0.25f * std::cos(th), first.start[1] + 0.25f * std::sin(th)).finished();
+  const EpisodeOutcome o2 = runEpisode(env, t.policy(), two, rng, true, false);
+  EXPECT_TRUE(o2.success);
+  EXPECT_EQ(o2.steps, 2);
+  EXPECT_FLOAT_EQ(o2.mc_return, t.config().sac.gamma);
+  // the evaluation goals: nothing after fg_0's terminal counts, so an untrained GCP-2 earns at most its two goals
+  for (const EvalCase& c : env.evalCases()) {
+    const EpisodeOutcome e = runEpisode(env, t.policy(), c, rng, true, false);
+    EXPECT_GE(e.mc_return, 0.f);
+    EXPECT_LE(e.mc_return, 2.f);
+    EXPECT_TRUE(std::isfinite(e.value0));
+  }
 }
 
 namespace {

@@ -5,6 +5,7 @@
 #include <limits>
 #include <sstream>
 
+#include "gcp_core/agent/xgc.h"
 #include "gcp_core/train/episode_driver.h"
 #include "gcp_core/util/yaml_util.h"
 
@@ -43,16 +44,29 @@ EpisodeOutcome runEpisode(StepSource& source, const Env& rules, Policy& policy, 
   }
   std::vector<Vector> cols;
   bool failed = false;
+  const Vector fg0 = d.conditioning().second;  // MC(0, N) ends at this goal's terminal, as the critic's target does
+  const float gamma = policy.sac().config().gamma;
+  float discount = 1.f;
+  bool mc_open = true;
   for (int t = 0; t < rules.maxEpisodeSteps(); ++t) {
     const auto [bg, fg] = d.conditioning();
     const Vector a = policy.act(d.obs(), d.achievedGoal(), bg, fg, deterministic, rng);
-    if (record) {  // with the critic's value of the action taken: where along the way the policy loses hope
-      Vector col(d.obs().size() + 2 * bg.size() + a.size() + 1);
-      col << d.obs(), bg, fg, a, policy.q(d.obs(), d.achievedGoal(), bg, fg, a);
-      cols.push_back(col);
+    if (record || t == 0) {  // with the critic's value of the action taken: where along the way the policy loses hope
+      const float q = policy.q(d.obs(), d.achievedGoal(), bg, fg, a);
+      if (t == 0) o.value0 = q;
+      if (record) {
+        Vector col(d.obs().size() + 2 * bg.size() + a.size() + 1);
+        col << d.obs(), bg, fg, a, q;
+        cols.push_back(col);
+      }
     }
     d.send(a);
     const StepResult& r = d.receive(observer);
+    if (mc_open) {
+      o.mc_return += discount * xgcReward(rules, r.achieved_path, r.obs, bg);
+      discount *= gamma;
+      mc_open = !xgcTerminal(rules, r.achieved_path, r.obs, fg0);
+    }
     o.ret += r.reward;
     ++o.steps;
     if (o.time_to_goal < 0 && rules.reached(r.achieved_path, d.envGoal())) o.time_to_goal = t + 1;
@@ -77,6 +91,7 @@ EpisodeOutcome runEpisode(Env& env, Policy& policy, const EvalCase& c, Rng& rng,
 EvalSummary evaluate(Env& env, Policy& policy, const std::vector<EvalCase>& cases, int episodes_per_case, Rng& rng, bool deterministic,
                      std::vector<EpisodeOutcome>* outcomes, bool record, const std::function<void(long, double)>& progress) {
   EvalSummary s;
+  s.episodes_per_case = episodes_per_case;
   double ttg = 0;
   int ok = 0;
   for (const auto& c : cases)
@@ -84,6 +99,8 @@ EvalSummary evaluate(Env& env, Policy& policy, const std::vector<EvalCase>& case
       EpisodeOutcome o = runEpisode(env, policy, env.evalVariant(c, rng), rng, deterministic, record);
       ++s.episodes;
       s.mean_return += o.ret;
+      s.value0.push_back(o.value0);
+      s.mc_return.push_back(o.mc_return);
       if (o.success) {
         ++ok;
         ttg += o.time_to_goal;

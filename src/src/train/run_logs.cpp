@@ -1,5 +1,6 @@
 #include "gcp_core/train/run_logs.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <iomanip>
@@ -131,23 +132,33 @@ EvalLog::EvalLog(const fs::path& out, std::string env, std::string agent, StateR
   if (resume != nullptr) {
     f_.resume(out / "eval.csv", *resume);
     best_success_ = resume->pod<double>("best success");
+    values_.resume(out / "value.csv", *resume);
     return;
   }
   // success_rate (and time to goal, return): the stochastic policy, eval_episodes per case (the paper's
   // protocol); deterministic_success_rate: tanh of the mean, once per case where the environment is deterministic;
   // wall_time: when the row was written (UTC)
   f_.create(out / "eval.csv", "step,success_rate,mean_time_to_goal,mean_return,episodes,deterministic_success_rate,wall_time");
+  // one row per deterministic evaluation episode: the critic's min Q(s_0, bg_0, fg_0, a_0) and the episode's
+  // discounted return of the agent's MDP until fg_0's terminal (EpisodeOutcome::value0, mc_return)
+  values_.create(out / "value.csv", "step,case,episode,value_s0,mc_return");
 }
 
 void EvalLog::save(StateWriter& w) {
   f_.save(w);
   w.pod(best_success_);
+  values_.save(w);
 }
 
 double EvalLog::record(long step, const EvalSummary& s, const EvalSummary& d, const Sac& sac) {
   f_.out() << step << "," << num(s.success_rate) << "," << num(s.mean_time_to_goal) << "," << num(s.mean_return) << "," << s.episodes << ","
      << num(d.success_rate) << "," << utcNow() << "\n";
   f_.out().flush();
+  for (std::size_t i = 0; i < d.value0.size(); ++i) {
+    const auto per_case = static_cast<std::size_t>(std::max(1, d.episodes_per_case));
+    values_.out() << step << "," << i / per_case << "," << i % per_case << "," << num(d.value0[i]) << "," << num(d.mc_return[i]) << "\n";
+  }
+  values_.out().flush();
   const CheckpointInfo info{step, env_, agent_};
   saveCheckpoint(ckpt_, sac, info);
   if (s.success_rate >= best_success_) {  // the latest on ties

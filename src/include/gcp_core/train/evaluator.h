@@ -1,6 +1,7 @@
 #pragma once
 #include <functional>
 #include <istream>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -19,12 +20,19 @@ struct EpisodeOutcome {
   int switches = 0;
   Matrix trajectory;      ///< rows: obs, bg, fg (conditioning), action, min Q(s, bg, fg, a); a column per step (on request)
   std::string refusal;    ///< the planner's refusal that ended the episode (a failure), if one did
+  /// The critic's value of the start, min Q(s_0, bg_0, fg_0, a_0) for the first action taken (the paper's V(s_0) of
+  /// Figure 4(b) and 12 where the policy is deterministic).
+  float value0 = std::numeric_limits<float>::quiet_NaN();
+  /// The return the critic estimates, from this episode: sum of gamma^k r_{k+1} of the agent's MDP (the xGC reward
+  /// for bg_k) until the learning terminal of fg_0, the conditioning final goal at the start (the paper's MC(0, N)).
+  float mc_return = 0.f;
 };
 
 /// Aggregate over an evaluation set.
 struct EvalSummary {
   double success_rate = 0, mean_time_to_goal = 0, mean_return = 0;
-  int episodes = 0;
+  int episodes = 0, episodes_per_case = 0;
+  std::vector<float> value0, mc_return;  ///< each episode's EpisodeOutcome figures, case by case
 };
 
 /// Run one episode from a case, stepping through `source`; `rules` (the same environment) judges goals and

@@ -65,12 +65,14 @@ class EvalLog {
   /// `env`, `agent`: the run's, written into its checkpoints. `resume`: continue as a resume state recorded.
   EvalLog(const std::filesystem::path& out, std::string env, std::string agent, StateReader* resume);
   /// Log the evaluation at `step` (stochastic `s`, deterministic `d`) and checkpoint `sac`; returns s's success.
+  /// value.csv gets d's episodes: the critic's V(s_0) beside the discounted return the episode gave (the value
+  /// check of the paper's Figure 4(b) and 12).
   double record(long step, const EvalSummary& s, const EvalSummary& d, const Sac& sac);
-  /// The file's size and the best success so far.
+  /// The files' sizes and the best success so far.
   void save(StateWriter& w);
 
  private:
-  RunCsv f_;
+  RunCsv f_, values_;
   std::string ckpt_, best_, env_, agent_;
   double best_success_ = -1;
 };

@@ -55,8 +55,8 @@ struct RunOptions {
 /// RunOptions::Overlap from its name (auto, on, off); otherwise UsageError naming `what` (the flag or parameter).
 RunOptions::Overlap overlapFromName(const std::string& name, const std::string& what);
 
-/// Format version of resume.bin.
-constexpr std::uint32_t kResumeVersion = 1;
+/// Format version of resume.bin (2: value.csv's size after the best success).
+constexpr std::uint32_t kResumeVersion = 2;
 
 /// One training run of Algorithm 1: act with the goal tracker, store whole episodes, one SAC update per
 /// step after the random phase, periodic evaluation, CSV logs and checkpoints in a run folder: the latest
