@@ -81,7 +81,9 @@ gcp::agent::Args parseArgs(int argc, char** argv) {
                                                            "during the update; the run is the same either way (default auto: on only "
                                                            "for a planner in another process)"}};
   std::map<std::string, std::string> switches{{"force", "replace the run already in --out (without it such a folder is refused)"},
-                                              {"transitions", "also write transitions.csv, every stored step (default false)"}};
+                                              {"transitions", "also write transitions.csv, every stored step (default false)"},
+                                              {"print-config", "print the config.yaml this command would write, and exit: nothing is "
+                                                               "trained (scripts/experiment and scripts/sweep compare it with a run's)"}};
   for (const auto& p : core::trainParams()) {
     const YAML::Node initial = p.write(core::TrainConfig{});
     const bool boolean = initial.IsScalar() && (initial.Scalar() == "true" || initial.Scalar() == "false");
@@ -146,11 +148,15 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (args.has("resume")) return resume(args, commandLine(argc, argv));
-    if (!args.has("out")) throw core::UsageError("--out DIR is required (the run folder to write)");
     const auto overlap = core::overlapFromName(args.get("overlap-her", "auto"), "--overlap-her");
     const YAML::Node over = overridesOf(args);
     auto cfg = core::TrainConfig::resolve(args.get("env", "dubins_hallway"), args.get("agent", "gcp2"), over);
     core::selectPlanner(cfg.env_config, args.get("planner", ""));  // recorded in config.yaml with the environment
+    if (args.on("print-config")) {  // the bytes Trainer::run writes as config.yaml
+      std::cout << cfg.toYaml() << "\n";
+      return 0;
+    }
+    if (!args.has("out")) throw core::UsageError("--out DIR is required (the run folder to write)");
     core::Trainer trainer(cfg);
     std::cout << "[gcp_train] env " << cfg.env << " | agent " << cfg.agent << " | seed " << cfg.seed << " | steps " << cfg.steps
               << " | out " << args.get("out") << std::endl;

@@ -115,6 +115,21 @@ TEST_F(Tools, TrainSetsAnyConfigKeyWithSet) {
   }
 }
 
+// scripts/experiment and scripts/sweep keep a run only if its config.yaml is what the same command prints now
+TEST_F(Tools, PrintConfigGivesTheConfigYamlTheRunWrote) {
+  const std::string flags = " --agent gcp2 --steps 600 --random-steps 300 --eval-every 300 --config " + (dir_ / "small.yaml").string();
+  const Result r = run(std::string(GCP_TRAIN) + flags + " --print-config");
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_EQ(r.out, gcp::core::readFile(dir_ / "run" / "config.yaml"));
+  // the same settings reached another way print the same bytes; another value does not
+  EXPECT_EQ(run(std::string(GCP_TRAIN) + " --agent gcp2 --steps 600 --random-steps 300 --eval-every 300 --set sac.hidden=[16] "
+                                         "--sac-batch-size 16 --print-config").out, r.out);
+  EXPECT_NE(run(std::string(GCP_TRAIN) + flags + " --seed 1 --print-config").out, r.out);
+  EXPECT_FALSE(fs::exists(dir_ / "printed"));
+  EXPECT_EQ(run(std::string(GCP_TRAIN) + flags + " --print-config --out " + (dir_ / "printed").string()).code, 0);
+  EXPECT_FALSE(fs::exists(dir_ / "printed")) << "--print-config trains nothing and writes no folder";
+}
+
 TEST_F(Tools, TrainWritesTheRunFolder) {
   for (const char* f : {"config.yaml", "train.csv", "eval.csv", "checkpoint.bin", "best.bin", "meta.yaml"}) EXPECT_TRUE(fs::exists(dir_ / "run" / f)) << f;
   // what made the run and when
