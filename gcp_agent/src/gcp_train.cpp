@@ -28,7 +28,8 @@ std::string commandLine(int argc, char** argv) {
 int resume(const gcp::agent::Args& args, const std::string& command) {
   using namespace gcp;
   for (const auto& f : args.given())
-    if (f != "resume" && f != "overlap-her") throw core::UsageError("--resume continues a run as its config.yaml says; drop --" + f);
+    if (f != "resume" && f != "overlap-her" && f != "keep-checkpoints")
+      throw core::UsageError("--resume continues a run as its config.yaml says; drop --" + f);
   const std::string dir = args.get("resume");
   if (!std::ifstream(dir + "/config.yaml")) throw core::UsageError(dir + " has no config.yaml; is it a gcp_train run folder?");
   const auto cfg = core::TrainConfig::fromYaml(core::loadYamlFile(dir + "/config.yaml"));
@@ -40,6 +41,7 @@ int resume(const gcp::agent::Args& args, const std::string& command) {
   opt.resume = true;
   opt.command = command;
   opt.overlap = overlap;
+  opt.keep_checkpoints = args.on("keep-checkpoints");
   trainer.run(dir, std::cout, opt);
   std::cout << "[gcp_train] done: " << dir << "/eval.csv" << std::endl;
   return 0;
@@ -82,6 +84,9 @@ gcp::agent::Args parseArgs(int argc, char** argv) {
                                                            "for a planner in another process)"}};
   std::map<std::string, std::string> switches{{"force", "replace the run already in --out (without it such a folder is refused)"},
                                               {"transitions", "also write transitions.csv, every stored step (default false)"},
+                                              {"keep-checkpoints", "also keep each evaluation's checkpoint as "
+                                                                   "checkpoints/STEP.bin (probes along the curve; "
+                                                                   "with --resume too)"},
                                               {"print-config", "print the config.yaml this command would write, and exit: nothing is "
                                                                "trained (scripts/experiment and scripts/sweep compare it with a run's)"}};
   for (const auto& p : core::trainParams()) {
@@ -163,6 +168,7 @@ int main(int argc, char** argv) {
     core::RunOptions opt;
     opt.command = commandLine(argc, argv);
     opt.transitions = args.on("transitions");
+    opt.keep_checkpoints = args.on("keep-checkpoints");
     opt.overwrite = args.on("force");
     opt.overlap = overlap;
     trainer.run(args.get("out"), std::cout, opt);

@@ -130,6 +130,26 @@ TEST_F(Tools, PrintConfigGivesTheConfigYamlTheRunWrote) {
   EXPECT_FALSE(fs::exists(dir_ / "printed")) << "--print-config trains nothing and writes no folder";
 }
 
+// every evaluation's checkpoint, for probes along the curve: each gives the figure eval.csv has for its step
+TEST_F(Tools, KeptCheckpointsRepeatTheirEvaluations) {
+  const fs::path out = dir_ / "kept";
+  const Result r = run(std::string(GCP_TRAIN) + " --agent gcp2 --steps 600 --random-steps 300 --eval-every 300 --keep-checkpoints --out " +
+                       out.string() + " --config " + (dir_ / "small.yaml").string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  for (const char* f : {"0.bin", "300.bin", "600.bin"}) EXPECT_TRUE(fs::exists(out / "checkpoints" / f)) << f;
+  EXPECT_EQ(gcp::core::readFile(out / "checkpoints" / "600.bin"), gcp::core::readFile(out / "checkpoint.bin"));
+  EXPECT_EQ(gcp::core::comparable(out / "eval.csv"), gcp::core::comparable(dir_ / "run" / "eval.csv")) << "the same run either way";
+  const Result e = run(std::string(GCP_EVAL) + " --run " + out.string() + " --checkpoint " + (out / "checkpoints" / "300.bin").string() +
+                       " --out " + (dir_ / "kept_eval").string());
+  ASSERT_EQ(e.code, 0) << e.out;
+  std::ifstream in(out / "eval.csv");
+  std::string line, at300;
+  while (std::getline(in, line))
+    if (line.rfind("300,", 0) == 0) at300 = line;
+  const std::string sr = at300.substr(4, at300.find(',', 4) - 4);
+  EXPECT_NE(e.out.find("success_rate: " + sr), std::string::npos) << e.out << " against " << at300;
+}
+
 TEST_F(Tools, TrainWritesTheRunFolder) {
   for (const char* f : {"config.yaml", "train.csv", "eval.csv", "checkpoint.bin", "best.bin", "meta.yaml"}) EXPECT_TRUE(fs::exists(dir_ / "run" / f)) << f;
   // what made the run and when

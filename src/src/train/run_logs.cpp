@@ -127,8 +127,13 @@ void TrainCsv::row(long step, double steps_per_s) {
   w_ = Window{};
 }
 
-EvalLog::EvalLog(const fs::path& out, std::string env, std::string agent, StateReader* resume)
-    : ckpt_((out / "checkpoint.bin").string()), best_((out / "best.bin").string()), env_(std::move(env)), agent_(std::move(agent)) {
+EvalLog::EvalLog(const fs::path& out, std::string env, std::string agent, StateReader* resume, bool keep)
+    : ckpt_((out / "checkpoint.bin").string()),
+      best_((out / "best.bin").string()),
+      env_(std::move(env)),
+      agent_(std::move(agent)),
+      kept_(keep ? out / "checkpoints" : fs::path()) {
+  if (keep) fs::create_directories(kept_);
   if (resume != nullptr) {
     f_.resume(out / "eval.csv", *resume);
     best_success_ = resume->pod<double>("best success");
@@ -161,6 +166,7 @@ double EvalLog::record(long step, const EvalSummary& s, const EvalSummary& d, co
   values_.out().flush();
   const CheckpointInfo info{step, env_, agent_};
   saveCheckpoint(ckpt_, sac, info);
+  if (!kept_.empty()) saveCheckpoint((kept_ / (std::to_string(step) + ".bin")).string(), sac, info);
   if (s.success_rate >= best_success_) {  // the latest on ties
     best_success_ = s.success_rate;
     saveCheckpoint(best_, sac, info);

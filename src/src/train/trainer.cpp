@@ -51,7 +51,7 @@ void Trainer::run(const std::string& out, std::ostream& log, const RunOptions& o
   EpisodeTally tally;
   std::optional<StateReader> state = openFolder(out, log, options, progress, tally);
   StateReader* r = state ? &*state : nullptr;
-  Logs logs{TrainCsv(dir / "train.csv", r), EvalLog(dir, config_.env, config_.agent, r),
+  Logs logs{TrainCsv(dir / "train.csv", r), EvalLog(dir, config_.env, config_.agent, r, options.keep_checkpoints),
             TransitionsCsv(options.transitions || r != nullptr ? dir / "transitions.csv" : fs::path(), r)};
   if (r != nullptr) r->expectEnd();
   progress.steps = config_.steps;

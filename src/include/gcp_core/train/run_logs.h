@@ -63,7 +63,8 @@ class TrainCsv {
 class EvalLog {
  public:
   /// `env`, `agent`: the run's, written into its checkpoints. `resume`: continue as a resume state recorded.
-  EvalLog(const std::filesystem::path& out, std::string env, std::string agent, StateReader* resume);
+  /// `keep`: also write each evaluation's checkpoint to checkpoints/STEP.bin.
+  EvalLog(const std::filesystem::path& out, std::string env, std::string agent, StateReader* resume, bool keep = false);
   /// Log the evaluation at `step` (stochastic `s`, deterministic `d`) and checkpoint `sac`; returns s's success.
   /// value.csv gets d's episodes: the critic's V(s_0) beside the discounted return the episode gave (the value
   /// check of the paper's Figure 4(b) and 12).
@@ -74,6 +75,7 @@ class EvalLog {
  private:
   RunCsv f_, values_;
   std::string ckpt_, best_, env_, agent_;
+  std::filesystem::path kept_;  ///< the folder of every evaluation's checkpoint; empty: none kept
   double best_success_ = -1;
 };
 

@@ -39,6 +39,9 @@ struct RunOptions {
   TrainObserver* observer = nullptr;  ///< told about every step and goal switch
   std::string log_prefix = "gcp_train";
   bool transitions = false;  ///< also write transitions.csv: every stored step, floats to round-trip precision
+  /// Also keep each evaluation's checkpoint as checkpoints/STEP.bin, for probes along the evaluation curve
+  /// (gcp_eval --checkpoint RUN/checkpoints/STEP.bin); the run is the same either way.
+  bool keep_checkpoints = false;
   /// Continue the run in the folder from its resume.bin (resume.bin.prev where that is damaged), appending to its
   /// CSVs; the result is the run an uninterrupted process would have made.
   bool resume = false;
