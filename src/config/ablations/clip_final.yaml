@@ -3,3 +3,4 @@
 # near pairs bg != fg are worth, and the policy braking before the final goal.
 her:
   clip_final: true
+  clip_all: false  # only the bg = fg target clipped, also where an environment (SnakeMaze5) clips every target

@@ -5,3 +5,4 @@
 n_step: 5
 her:
   clip_final: true
+  clip_all: false  # only the bg = fg target clipped, also where an environment (SnakeMaze5) clips every target

@@ -79,11 +79,14 @@ train:
   random_steps: 5000
   eval_every: 2500
   eval_episodes: 10
-  # Ours, not the paper's (issue 10; docs/results/snake_maze5.md): five-step TD targets, and the target clipped to 1
-  # where bg = fg. With the paper's one-step targets, GCP-2 reaches 1.0 and then stalls at rest beside the final
-  # goal, valuing that state above any return two goals can pay; with these two every one of ten seeds reached 1.0
-  # by 15k and nine ended at 1.0 (seed 9 at 0).
+  # Ours, not the paper's (issue 10; docs/results/issue10_probes.md, sections 8 to 11): five-step TD targets, and
+  # every target clipped to what its goals can pay (1 where bg = fg, 2 otherwise). With the paper's one-step
+  # targets, GCP-2 reaches 1.0 and then stalls at rest beside a goal, valuing that state above any return two goals
+  # can pay; with five-step targets and only the bg = fg clip every one of ten seeds reached 1.0 and nine ended at
+  # 1.0 (seed 9 at 0, seed 4 dipping); with every target clipped all ten hold 1.0 from 7.5k or 10k to 60k but for
+  # single evaluations at 0.8 or 0.9 (docs/results/runs/ablation_snake_maze5/n_step5_clip_all/).
   # src/config/ablations/paper_targets.yaml restores the paper's targets.
   n_step: 5
   her:
     clip_final: true
+    clip_all: true
