@@ -23,8 +23,10 @@ target_include_directories(${PROJECT_NAME} PUBLIC include)
 target_include_directories(${PROJECT_NAME} SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})  # no public header includes OMPL
 target_compile_features(${PROJECT_NAME} PUBLIC cxx_std_17)
 target_compile_definitions(${PROJECT_NAME} PRIVATE GCP_CORE_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/config")
-# what a run's meta.yaml says it was built from: read at configure time (scripts/setup configures on every call), and
-# given to run_meta.cpp alone, so a new commit recompiles one file
+# what a run's meta.yaml says it was built from: read at configure time (scripts/setup configures on every call) and
+# written to a header that run_meta.cpp alone includes. configure_file rewrites it only when its text changes, so a
+# new commit recompiles that one file (a per-source COMPILE_DEFINITIONS lands in the target's flags.make, which every
+# object depends on: it rebuilt the whole core on each commit)
 execute_process(COMMAND git describe --always --dirty WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
                 OUTPUT_VARIABLE GCP_GIT_DESCRIBE OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
 if(NOT GCP_GIT_DESCRIBE)
@@ -33,8 +35,9 @@ endif()
 string(TOUPPER "${CMAKE_BUILD_TYPE}" GCP_BUILD_TYPE_UPPER)
 get_directory_property(GCP_COMPILE_OPTIONS COMPILE_OPTIONS)
 string(REPLACE ";" " " GCP_COMPILE_OPTIONS "${GCP_COMPILE_OPTIONS}")
-set_source_files_properties(src/train/run_meta.cpp PROPERTIES COMPILE_DEFINITIONS
-  "GCP_GIT_DESCRIBE=\"${GCP_GIT_DESCRIBE}\";GCP_BUILD_TYPE=\"${CMAKE_BUILD_TYPE}\";GCP_CXX_FLAGS=\"${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${GCP_BUILD_TYPE_UPPER}} ${GCP_COMPILE_OPTIONS}\"")
+set(GCP_CXX_FLAGS "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${GCP_BUILD_TYPE_UPPER}} ${GCP_COMPILE_OPTIONS}")
+configure_file(cmake/gcp_build_info.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/gcp_build_info.h @ONLY)
+target_include_directories(${PROJECT_NAME} PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(${PROJECT_NAME} PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX yaml-cpp mujoco::mujoco ${OMPL_LIBRARIES})
 
 if(CATKIN_ENABLE_TESTING)
