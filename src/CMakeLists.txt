@@ -37,7 +37,9 @@ get_directory_property(GCP_COMPILE_OPTIONS COMPILE_OPTIONS)
 string(REPLACE ";" " " GCP_COMPILE_OPTIONS "${GCP_COMPILE_OPTIONS}")
 set(GCP_CXX_FLAGS "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${GCP_BUILD_TYPE_UPPER}} ${GCP_COMPILE_OPTIONS}")
 configure_file(cmake/gcp_build_info.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/gcp_build_info.h @ONLY)
-target_include_directories(${PROJECT_NAME} PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+if(IS_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/generated")  # made by configure_file; catkin_lint, reading statically, needs the check
+  target_include_directories(${PROJECT_NAME} PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+endif()
 target_link_libraries(${PROJECT_NAME} PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX yaml-cpp mujoco::mujoco ${OMPL_LIBRARIES})
 
 if(CATKIN_ENABLE_TESTING)
