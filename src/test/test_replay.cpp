@@ -3,6 +3,7 @@
 // for the goals actually used, and the ablation switches relabel only what they name.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <limits>
 
 #include "dubins_fixture.h"
@@ -300,6 +301,33 @@ TEST(TwoGoalHer, AbsorbingOnceStoresTheCrashAndNotItsRepeats) {
   EXPECT_EQ(once.actions, all.actions.leftCols(first + 1));
   // a drive that never sticks is stored whole
   EXPECT_EQ(f.driveFrom(f.pose(1.5f, 3.5f, 0.f), f.at(10.5f, 3.5f), "gcp2", 10, true).length(), 10);
+}
+
+TEST(TwoGoalHer, AbsorbingWeightSamplesTheCrashStepThatManyTimesAsOften) {
+  Fixture f;
+  const Episode crash = f.driveFrom(f.pose(9.5f, 3.5f, 0.f), f.at(3.5f, 5.2f), "gcp2", 20, true);
+  const Episode clear = f.driveFrom(f.pose(1.5f, 3.5f, 0.f), f.at(10.5f, 3.5f), "gcp2", 10, true);
+  ASSERT_TRUE(crash.absorbingAfter(crash.length() - 1));
+  ASSERT_TRUE(clear.absorbing.empty());
+  InputBuilder inputs(f.env, true);
+  for (const int k : {1, 5}) {
+    HerConfig her = HerConfig::parse("both", 0.8f);
+    her.absorbing_terminal = her.absorbing_once = true;
+    her.absorbing_weight = k;
+    EpisodeBuffer buf(1000, f.env, f.counting, AgentSpec::parse("gcp2"), her);
+    buf.add(crash);
+    buf.add(clear);
+    EXPECT_EQ(buf.transitions(), crash.length() + clear.length());  // the weight changes sampling, not what is stored
+    Rng rng(5);
+    const BatchDraws d = buf.drawBatch(20000, rng);
+    std::vector<int> count(static_cast<std::size_t>(crash.length() + clear.length()), 0);
+    for (std::size_t i = 0; i < d.step.size(); ++i) ++count[static_cast<std::size_t>(d.episode[i] * crash.length() + d.step[i])];
+    const double slots = crash.length() + clear.length() + (k - 1), per_slot = 20000 / slots;
+    for (std::size_t j = 0; j < count.size(); ++j) {
+      const bool crash_step = static_cast<int>(j) == crash.length() - 1;
+      EXPECT_NEAR(count[j], (crash_step ? k : 1) * per_slot, 5 * std::sqrt((crash_step ? k : 1) * per_slot)) << "k " << k << " slot " << j;
+    }
+  }
 }
 
 TEST(TwoGoalHer, ClipFinalCapsTheTargetWhereBgIsFgAndClipAllEverywhere) {

@@ -154,12 +154,19 @@ EpisodeView EpisodeStore::operator[](std::size_t i) const {
 EpisodeBuffer::EpisodeBuffer(long capacity, const Env& env, const Planner& planner, const AgentSpec& spec, const HerConfig& her)
     : capacity_(capacity), env_(env), planner_(planner), spec_(spec), her_(her) {}
 
+long EpisodeBuffer::slotsOf(int length, bool absorbing_last) const {
+  return length + (absorbing_last ? her_.absorbing_weight - 1 : 0);
+}
+
 void EpisodeBuffer::add(Episode ep) {
+  const long slots = slotsOf(ep.length(), ep.absorbingAfter(ep.length() - 1));
   episodes_.push(ep);
   ever_ += ep.length();
-  cumulative_.push_back(ever_);
+  slots_ever_ += slots;
+  cumulative_.push_back(slots_ever_);
   while (transitions() > capacity_ && episodes_.size() > 1) {
     dropped_ += episodes_.length(0);
+    slots_dropped_ = cumulative_.front();
     episodes_.popFront();
     cumulative_.pop_front();
   }
@@ -182,7 +189,7 @@ void EpisodeBuffer::save(StateWriter& w) const {
 void EpisodeBuffer::load(StateReader& r) {
   episodes_.clear();
   cumulative_.clear();
-  ever_ = dropped_ = 0;
+  ever_ = dropped_ = slots_ever_ = slots_dropped_ = 0;
   const auto n = r.count("replay episode count", static_cast<std::int64_t>(r.left()));
   const auto o = env_.obsDim(), g = env_.goalDim(), a = env_.actionDim();
   for (std::int64_t i = 0; i < n; ++i) {
@@ -212,10 +219,12 @@ std::pair<std::size_t, int> EpisodeBuffer::draw(Rng& rng) const {
     const auto e = static_cast<std::size_t>(rng.uniformInt(0, static_cast<long>(episodes_.size()) - 1));
     return {e, static_cast<int>(rng.uniformInt(0, episodes_.length(e) - 1))};
   }
-  const long flat = static_cast<long>(rng.uniformInt(0, transitions() - 1));
-  const long at = flat + dropped_;  // counted from the first transition ever stored
+  // each stored step one slot, a crash's step absorbing_weight slots (the episode's last: absorbing_once)
+  const long flat = static_cast<long>(rng.uniformInt(0, slots_ever_ - slots_dropped_ - 1));
+  const long at = flat + slots_dropped_;  // counted from the first slot ever stored
   const auto e = static_cast<std::size_t>(std::upper_bound(cumulative_.begin(), cumulative_.end(), at) - cumulative_.begin());
-  return {e, static_cast<int>(at - (e == 0 ? dropped_ : cumulative_[e - 1]))};
+  const long t = at - (e == 0 ? slots_dropped_ : cumulative_[e - 1]);
+  return {e, static_cast<int>(std::min<long>(t, episodes_.length(e) - 1))};
 }
 
 EpisodeBuffer::Target EpisodeBuffer::target(const EpisodeView& ep, int t, const Vector& bg, const Vector& fg) const {

@@ -129,6 +129,11 @@ TrainConfig parse(const YAML::Node& n) {
   if (c.her.absorbing_once && !c.her.absorbing_terminal)
     throw UsageError("absorbing_once needs absorbing_terminal: true (with the repeats of a stuck step not stored, its target "
                      "must not bootstrap from the stuck state); set both or neither");
+  if (c.her.absorbing_weight > 1 && !c.her.absorbing_once)
+    throw UsageError("absorbing_weight " + std::to_string(c.her.absorbing_weight) +
+                     " needs absorbing_once: true (it weighs the one stored step of each crash); set absorbing_once or absorbing_weight: 1");
+  if (c.her.absorbing_weight > 1 && c.her.episode_first)
+    throw UsageError("absorbing_weight weighs stored transitions under her.sampling: transitions, not episodes; set one or the other");
   if (!(c.sac.log_std_min < c.sac.log_std_max))
     throw UsageError("sac.log_std_min (" + text(c.sac.log_std_min) + ") must be below sac.log_std_max (" + text(c.sac.log_std_max) + ")");
   return c;
@@ -204,6 +209,11 @@ std::vector<TrainParam> targetParams() {
                           [](C& c) -> bool& { return c.her.absorbing_terminal; }));
   t.push_back(field<bool>("absorbing_once", "store an absorbing step once, not its repeats until the episode ends (ours; needs absorbing_terminal)",
                           [](C& c) -> bool& { return c.her.absorbing_once; }));
+  t.push_back(field<int>("absorbing_weight", "sample each stored crash step this many times as often as other steps (ours; 1: uniform; needs absorbing_once)",
+                         [](C& c) -> int& { return c.her.absorbing_weight; },
+                         [](const int& k) {
+                           return k >= 1 && k <= 1000 ? std::string() : "absorbing_weight must be from 1 (uniform) to 1000, got " + std::to_string(k);
+                         }));
   t.push_back(field<int>("n_step", "steps per TD target (1: the paper's one-step targets)", [](C& c) -> int& { return c.her.n_step; },
                          [](const int& n) {
                            return n >= 1 && n <= 1000 ? std::string()
@@ -326,6 +336,7 @@ TrainConfig TrainConfig::fromYaml(const YAML::Node& node) {
   if (!copy["absorbing_terminal"]) copy["absorbing_terminal"] = false;
   if (!copy["absorbing_once"]) copy["absorbing_once"] = false;
   if (!copy["n_step"]) copy["n_step"] = 1;
+  if (!copy["absorbing_weight"]) copy["absorbing_weight"] = 1;
   if (!copy["her"]["sampling"]) copy["her"]["sampling"] = "transitions";
   if (!copy["her"]["clip_all"]) copy["her"]["clip_all"] = false;
   TrainConfig c = parse(copy);

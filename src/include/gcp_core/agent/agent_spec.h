@@ -33,6 +33,11 @@ struct HerConfig {
   /// the thirty-odd its episode repeats it. Needs absorbing_terminal (nothing stored bootstraps from the stuck
   /// state then). The environment's episode is unchanged. Ours, not in the paper. Config key `absorbing_once`.
   bool absorbing_once = false;
+  /// Sample each stored absorbing step (a crash: the step onto a wall, stored once) this many times as often as any
+  /// other stored step, under uniform transition sampling: a fixed priority on the rare transitions that say where
+  /// the walls are, in the spirit of prioritized replay (Schaul et al. 2016) without its TD-error priorities or
+  /// importance weights. 1: uniform. Needs absorbing_once. Ours, not in the paper. Config key `absorbing_weight`.
+  int absorbing_weight = 1;
   /// Returns over up to n_step stored steps (1: the paper's one-step targets): the rewards r_t .. r_{t+m-1} of the
   /// relabelled goals, with eq. 5's goal switches inside the window, discounted, then gamma^m V(s_{t+m}). The
   /// window stops at a learning terminal and at the episode's end. The steps were taken by an older policy

@@ -182,10 +182,14 @@ class EpisodeBuffer {
   AgentSpec spec_;
   HerConfig her_;
   EpisodeStore episodes_;
-  /// cumulative_[i]: transitions ever stored up to the end of stored episode i (dropped ones included), so dropping
-  /// the oldest episode pops one entry.
+  /// Sampling slots of an episode of `length` stored steps: one per step, absorbing_weight for a last step that is
+  /// absorbing (a crash stored once).
+  long slotsOf(int length, bool absorbing_last) const;
+  /// cumulative_[i]: sampling slots ever stored up to the end of stored episode i (dropped ones included), so
+  /// dropping the oldest episode pops one entry; a slot is a transition unless her.absorbing_weight > 1.
   std::deque<long> cumulative_;
   long ever_ = 0, dropped_ = 0;  ///< transitions ever stored; of those, dropped with the oldest episodes
+  long slots_ever_ = 0, slots_dropped_ = 0;  ///< the same in sampling slots
 };
 
 }  // namespace gcp::core
