@@ -100,6 +100,7 @@ TEST(TrainConfig, ReplaySamplingAndGoalOffsetsRoundTripAndOldRunFoldersKeepWhatT
   old.remove("goal_deltas");
   old.remove("absorbing_terminal");
   old.remove("absorbing_once");
+  old.remove("absorbing_weight");
   const TrainConfig legacy = TrainConfig::fromYaml(old);
   EXPECT_FALSE(legacy.her.episode_first);
   EXPECT_TRUE(legacy.goal_deltas);
@@ -118,18 +119,14 @@ TEST(TrainConfig, ReplaySamplingAndGoalOffsetsRoundTripAndOldRunFoldersKeepWhatT
   EXPECT_FALSE(TrainConfig::resolve("dubins_hallway", "gcp2", YAML::Load("{absorbing_terminal: false, absorbing_once: false}")).her.absorbing_once);
   EXPECT_FALSE(TrainConfig::resolve("snake_maze5", "gcp2", YAML::Node()).her.absorbing_once);
   EXPECT_FALSE(legacy.her.absorbing_once);
-  // a crash's weight in sampling: 1 by default and in config.yaml files from before the key; it needs the crash
-  // stored once and transition sampling, and 0 is refused
+  // a crash's weight in sampling: 1 (uniform) by default and in config.yaml files from before the key; it needs
+  // the crash stored once, and 0 is refused
   EXPECT_EQ(dubins.her.absorbing_weight, 1);
-  old.remove("absorbing_weight");
-  EXPECT_EQ(TrainConfig::fromYaml(old).her.absorbing_weight, 1);
+  EXPECT_EQ(legacy.her.absorbing_weight, 1);
   EXPECT_EQ(TrainConfig::resolve("dubins_hallway", "gcp2", YAML::Load("{absorbing_weight: 4}")).her.absorbing_weight, 4);
   EXPECT_NE(messageOf([] {
               TrainConfig::resolve("dubins_hallway", "gcp2", YAML::Load("{absorbing_terminal: true, absorbing_once: false, absorbing_weight: 4}"));
             }).find("absorbing_weight 4 needs absorbing_once: true"),
-            std::string::npos);
-  EXPECT_NE(messageOf([] { TrainConfig::resolve("dubins_hallway", "gcp2", YAML::Load("{absorbing_weight: 4, her: {sampling: episodes}}")); })
-                .find("absorbing_weight weighs stored transitions"),
             std::string::npos);
   EXPECT_NE(messageOf([] { TrainConfig::resolve("dubins_hallway", "gcp2", YAML::Load("{absorbing_weight: 0}")); }).find("absorbing_weight must be from 1"),
             std::string::npos);

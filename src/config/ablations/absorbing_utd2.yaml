@@ -6,3 +6,4 @@
 # smears the crashes' zeros onto their neighbours. This asks whether more fitting sharpens that edge.
 absorbing_terminal: true
 updates_per_step: 2
+absorbing_once: false  # every stuck repeat stored (the default before absorbing_once)

@@ -217,7 +217,9 @@ void EpisodeBuffer::load(StateReader& r) {
 std::pair<std::size_t, int> EpisodeBuffer::draw(Rng& rng) const {
   if (her_.episode_first) {  // the paper's Alg. 2: an episode, then a step of it
     const auto e = static_cast<std::size_t>(rng.uniformInt(0, static_cast<long>(episodes_.size()) - 1));
-    return {e, static_cast<int>(rng.uniformInt(0, episodes_.length(e) - 1))};
+    const int T = episodes_.length(e);
+    const long slots = slotsOf(T, episodes_[e].absorbingAfter(T - 1));  // T, and absorbing_weight - 1 more for a crash
+    return {e, static_cast<int>(std::min<long>(rng.uniformInt(0, slots - 1), T - 1))};
   }
   // each stored step one slot, a crash's step absorbing_weight slots (the episode's last: absorbing_once)
   const long flat = static_cast<long>(rng.uniformInt(0, slots_ever_ - slots_dropped_ - 1));

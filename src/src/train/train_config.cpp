@@ -132,8 +132,6 @@ TrainConfig parse(const YAML::Node& n) {
   if (c.her.absorbing_weight > 1 && !c.her.absorbing_once)
     throw UsageError("absorbing_weight " + std::to_string(c.her.absorbing_weight) +
                      " needs absorbing_once: true (it weighs the one stored step of each crash); set absorbing_once or absorbing_weight: 1");
-  if (c.her.absorbing_weight > 1 && c.her.episode_first)
-    throw UsageError("absorbing_weight weighs stored transitions under her.sampling: transitions, not episodes; set one or the other");
   if (!(c.sac.log_std_min < c.sac.log_std_max))
     throw UsageError("sac.log_std_min (" + text(c.sac.log_std_min) + ") must be below sac.log_std_max (" + text(c.sac.log_std_max) + ")");
   return c;

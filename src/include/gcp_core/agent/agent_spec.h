@@ -34,7 +34,7 @@ struct HerConfig {
   /// state then). The environment's episode is unchanged. Ours, not in the paper. Config key `absorbing_once`.
   bool absorbing_once = false;
   /// Sample each stored absorbing step (a crash: the step onto a wall, stored once) this many times as often as any
-  /// other stored step, under uniform transition sampling: a fixed priority on the rare transitions that say where
+  /// other stored step (of its episode, under her.sampling: episodes): a fixed priority on the rare transitions that say where
   /// the walls are, in the spirit of prioritized replay (Schaul et al. 2016) without its TD-error priorities or
   /// importance weights. 1: uniform. Needs absorbing_once. Ours, not in the paper. Config key `absorbing_weight`.
   int absorbing_weight = 1;
