@@ -101,6 +101,26 @@ TEST(DubinsHallway, StraightAndTurningMotion) {
   EXPECT_NEAR(std::atan2(r.obs[3], r.obs[2]), 2 * env.maxTurnRate(), 1e-5);
 }
 
+TEST(DubinsHallway, AGoalMoreThan120DegreesFromTheHeadingIsNotAhead) {
+  const Fixture f;
+  // facing +x at (1.0, 1.75): ahead, across (90 degrees), 119 and 121 degrees, straight behind, and the car's own spot
+  const Vector car = v({1.0f, 1.75f, 1.f, 0.f});
+  EXPECT_TRUE(f.env.goalAhead(car, v({2.0f, 1.75f})));
+  EXPECT_TRUE(f.env.goalAhead(car, v({1.0f, 2.6f})));
+  const auto at_angle = [](float deg) {
+    const float r = deg * static_cast<float>(M_PI) / 180.f;
+    return v({1.0f + std::cos(r), 1.75f + std::sin(r)});
+  };
+  EXPECT_TRUE(f.env.goalAhead(car, at_angle(119.f)));
+  EXPECT_FALSE(f.env.goalAhead(car, at_angle(121.f)));
+  EXPECT_FALSE(f.env.goalAhead(car, v({0.25f, 1.75f})));
+  EXPECT_TRUE(f.env.goalAhead(car, v({1.0f, 1.75f})));
+  // any heading: the rotated car agrees
+  const Vector up = v({1.0f, 1.75f, 0.f, 1.f});
+  EXPECT_TRUE(f.env.goalAhead(up, v({1.0f, 2.6f})));
+  EXPECT_FALSE(f.env.goalAhead(up, v({1.0f, 0.9f})));
+}
+
 TEST(DubinsHallway, StuckOnWallContactUntilTheEnd) {
   Fixture f;
   DubinsHallway& env = f.env;

@@ -7,6 +7,8 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "gcp_core/env/registry.h"
 #include "gcp_core/planner/planner.h"
@@ -215,6 +217,48 @@ TEST(Training, ExternalStepSourceGivesTheSameRunAndTransitions) {
   const std::string tr = gcp::core::readFile(b / "train.csv");
   EXPECT_EQ(std::count(tr.begin(), tr.end(), '\n'), 2);
   for (const auto& d : {a, b}) fs::remove_all(d);
+}
+
+TEST(Training, RedrawBehindStartsLeavesNoEpisodeStartingWithItsFirstGoalBehindTheCar) {
+  // Dubins' random training starts: about a third have the plan's first goal behind the car (issue 10, section 14);
+  // with redraw_behind_starts none is kept, and the run stays the same for a seed
+  const auto rules = makeEnv(loadEnvConfig("dubins_hallway"));
+  auto behind_share = [&rules](const fs::path& dir) {
+    std::ifstream in(dir / "transitions.csv");
+    std::string line;
+    std::getline(in, line);
+    int episodes = 0, behind = 0;
+    while (std::getline(in, line)) {
+      std::vector<std::string> f;
+      std::stringstream ss(line);
+      for (std::string x; std::getline(ss, x, ',');) f.push_back(x);
+      if (f[2] != "0") continue;  // the first stored step of an episode
+      std::istringstream obs(f[3]), bg(f[5]);
+      Vector o(4), g(2);
+      obs >> o[0] >> o[1] >> o[2] >> o[3];
+      bg >> g[0] >> g[1];
+      ++episodes;
+      behind += !rules->goalAhead(o, g);
+    }
+    return std::make_pair(episodes, behind);
+  };
+  RunOptions opt;
+  opt.transitions = true;
+  std::ostringstream log;
+  const fs::path plain = tmpdir("behind_plain"), a = tmpdir("behind_a"), b = tmpdir("behind_b");
+  Trainer(tiny("gcp2", 4)).run(plain.string(), log, opt);
+  TrainConfig redraw = tiny("gcp2", 4);
+  redraw.redraw_behind_starts = true;
+  Trainer(redraw).run(a.string(), log, opt);
+  Trainer(redraw).run(b.string(), log, opt);
+  const auto [n_plain, behind_plain] = behind_share(plain);
+  const auto [n, behind] = behind_share(a);
+  EXPECT_GT(n_plain, 25);
+  EXPECT_GT(behind_plain, n_plain / 6) << behind_plain << " of " << n_plain;
+  EXPECT_GT(n, 25);
+  EXPECT_EQ(behind, 0) << behind << " of " << n;
+  EXPECT_EQ(gcp::core::readFile(a / "transitions.csv"), gcp::core::readFile(b / "transitions.csv"));
+  for (const auto& d : {plain, a, b}) fs::remove_all(d);
 }
 
 TEST(Training, EveryEnvironmentTrainsAndEvaluatesTheSameForASeed) {

@@ -68,6 +68,12 @@ double DubinsHallway::sampleHeading(Rng& rng) const {
   return std::remainder(options[rng.uniformInt(0, n - 1)] + rng.uniform(-jitter_, jitter_), 2 * M_PI);
 }
 
+bool DubinsHallway::goalAhead(const Eigen::Ref<const Vector>& obs, const Eigen::Ref<const Vector>& goal) const {
+  // obs = (x, y, cos theta, sin theta): the goal within 120 degrees of the heading (goalBehind's rule of the replay)
+  const double dx = goal[0] - obs[0], dy = goal[1] - obs[1], n = std::hypot(dx, dy);
+  return n == 0 || dx * obs[2] + dy * obs[3] >= -0.5 * n;
+}
+
 void DubinsHallway::reset(Rng& rng) {
   const Vector p = map_.sampleFree(rng, margin_);
   x_ = p[0];

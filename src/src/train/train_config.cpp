@@ -203,6 +203,8 @@ std::vector<TrainParam> targetParams() {
                           [](C& c) -> bool& { return c.her.clip_all; }));
   t.push_back(field<bool>("goal_deltas", "absolute-goal environments also feed bg - ag and fg - ag (ours; false: the paper's input)",
                           [](C& c) -> bool& { return c.goal_deltas; }));
+  t.push_back(field<bool>("redraw_behind_starts", "draw a training start again while the plan's first goal is behind the agent (ours)",
+                          [](C& c) -> bool& { return c.redraw_behind_starts; }));
   t.push_back(field<bool>("absorbing_terminal", "end the TD target at absorbing states, a stuck Dubins car (ours)",
                           [](C& c) -> bool& { return c.her.absorbing_terminal; }));
   t.push_back(field<bool>("absorbing_once", "store an absorbing step once, not its repeats until the episode ends (ours; needs absorbing_terminal)",
@@ -335,6 +337,7 @@ TrainConfig TrainConfig::fromYaml(const YAML::Node& node) {
   if (!copy["absorbing_once"]) copy["absorbing_once"] = false;
   if (!copy["n_step"]) copy["n_step"] = 1;
   if (!copy["absorbing_weight"]) copy["absorbing_weight"] = 1;
+  if (!copy["redraw_behind_starts"]) copy["redraw_behind_starts"] = false;
   if (!copy["her"]["sampling"]) copy["her"]["sampling"] = "transitions";
   if (!copy["her"]["clip_all"]) copy["her"]["clip_all"] = false;
   TrainConfig c = parse(copy);

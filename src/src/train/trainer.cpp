@@ -256,13 +256,19 @@ bool Trainer::receive(EpisodeDriver& driver, TrainObserver* observer, long step)
 void Trainer::startEpisode(EpisodeTally& tally, EpisodeDriver& driver, EpisodeWriter& writer, TrainCsv& csv) {
   for (int tries = 1;; ++tries) {
     try {
-      tally.start(driver, writer, rngs_.env);
-      return;
+      driver.reset(rngs_.env);
     } catch (const PlanRefused& e) {
       if (tries == 1000) throw UsageError("the planner refused 1000 training starts in a row; the last: " + std::string(e.what()));
       noteRefusal("a training episode's start (another is drawn)", e.what());
       csv.refusal();
+      continue;
     }
+    if (config_.redraw_behind_starts && !env_->goalAhead(driver.obs(), driver.conditioning().first)) {
+      if (tries == 1000) throw UsageError("1000 training starts in a row had the plan's first goal behind the agent (redraw_behind_starts)");
+      continue;
+    }
+    tally.begin(driver, writer);
+    return;
   }
 }
 
@@ -279,8 +285,7 @@ RunOptions::Overlap overlapFromName(const std::string& name, const std::string& 
   throw UsageError(what + " must be auto, on or off, not '" + name + "'");
 }
 
-void EpisodeTally::start(EpisodeDriver& driver, EpisodeWriter& writer, Rng& draw) {
-  driver.reset(draw);
+void EpisodeTally::begin(const EpisodeDriver& driver, EpisodeWriter& writer) {
   writer.begin(driver.obs(), driver.achievedGoal(), driver.envGoal());
   ret = 0;
   success = false;

@@ -14,6 +14,7 @@ class DubinsHallway : public Env {
   explicit DubinsHallway(const YAML::Node& config);
 
   std::string name() const override { return "dubins_hallway"; }
+  bool goalAhead(const Eigen::Ref<const Vector>& obs, const Eigen::Ref<const Vector>& goal) const override;
   int obsDim() const override { return 4; }
   int goalDim() const override { return 2; }
   int actionDim() const override { return 1; }

@@ -60,6 +60,10 @@ class Env {
   virtual float goalRadius() const = 0;
   /// Failure states terminal under any goal (a fallen humanoid); none by default.
   virtual bool failed(const Eigen::Ref<const Vector>& /*obs*/) const { return false; }
+  /// False where the agent at `obs` cannot make for `goal` at all because of how it faces: a Dubins car cannot turn
+  /// round in a corridor narrower than its turn diameter, so a goal more than 120 degrees from its heading is out of
+  /// reach (TrainConfig::redraw_behind_starts). True by default.
+  virtual bool goalAhead(const Eigen::Ref<const Vector>& /*obs*/, const Eigen::Ref<const Vector>& /*goal*/) const { return true; }
   virtual float failureReward() const { return 0.f; }
   /// True where reaching the conditioning final goal ends the episode.
   virtual bool goalsTerminal() const = 0;

@@ -46,6 +46,11 @@ struct TrainConfig {
   /// Absolute-goal environments also feed the networks bg - ag and fg - ag beside (s, bg, fg) (ours; false: the
   /// paper's input). Relative-goal environments see only the offsets either way.
   bool goal_deltas = true;
+  /// Draw a training start again while the plan's first goal lies behind the agent (Env::goalAhead false: a Dubins
+  /// car facing away from it in a corridor), a task it cannot do; a third of Dubins' random starts are such (issue
+  /// 10, section 14). Ours: the paper samples starts and goals uniformly in the maze. Config key
+  /// `redraw_behind_starts`.
+  bool redraw_behind_starts = false;
   HerConfig her;
   SacConfig sac;
   YAML::Node env_config;  ///< the environment's YAML, embedded so a run folder is self-contained

@@ -28,8 +28,8 @@ struct EpisodeTally {
   double ret = 0;
   bool success = false;
   int steps = 0;  ///< the environment's steps so far (the stored ones can be fewer: absorbing_once)
-  /// Start the next training episode, its start and goal drawn with `draw`.
-  void start(EpisodeDriver& driver, EpisodeWriter& writer, Rng& draw);
+  /// Count the training episode `driver` has just started, and begin storing it.
+  void begin(const EpisodeDriver& driver, EpisodeWriter& writer);
   void add(const StepResult& r, const Env& rules);
 };
 
