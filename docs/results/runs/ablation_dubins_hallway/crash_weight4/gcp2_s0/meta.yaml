@@ -1,0 +1,10 @@
+git: a60287b-dirty
+build:
+  type: Release
+  flags: " -O3 -DNDEBUG -march=native -Wall -Wextra -Werror -Wno-deprecated-copy -Wno-class-memaccess -Wno-maybe-uninitialized"
+cpu: AMD EPYC
+threads: 1
+sessions:
+  - command: runs/ablation_dubins_hallway/crash_weight4/.bin/gcp_train --env dubins_hallway --agent gcp2 --seed 0 --steps 100000 --threads 1 --out runs/ablation_dubins_hallway/crash_weight4/gcp2_s0 --force --config src/config/ablations/crash_weight4.yaml
+    start: 2026-12-20T07:14:32Z
+    end: 2026-12-20T07:31:27Z
