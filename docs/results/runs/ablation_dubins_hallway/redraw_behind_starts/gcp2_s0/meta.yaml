@@ -1,0 +1,10 @@
+git: c555215-dirty
+build:
+  type: Release
+  flags: " -O3 -DNDEBUG -march=native -Wall -Wextra -Werror -Wno-deprecated-copy -Wno-class-memaccess -Wno-maybe-uninitialized"
+cpu: AMD EPYC
+threads: 1
+sessions:
+  - command: runs/ablation_dubins_hallway/redraw_behind_starts/.bin/gcp_train --env dubins_hallway --agent gcp2 --seed 0 --steps 100000 --threads 1 --out runs/ablation_dubins_hallway/redraw_behind_starts/gcp2_s0 --force --config src/config/ablations/redraw_behind_starts.yaml
+    start: 2026-12-20T09:01:15Z
+    end: 2026-12-20T09:20:52Z
