@@ -126,17 +126,21 @@ TEST(TrainConfig, ReplaySamplingAndGoalOffsetsRoundTripAndOldRunFoldersKeepWhatT
   // redrawing training starts whose first goal is behind the agent: off by default and in older config.yaml files
   EXPECT_FALSE(dubins.redraw_behind_starts);
   EXPECT_TRUE(TrainConfig::resolve("dubins_hallway", "gcp2", YAML::Load("{redraw_behind_starts: true}")).redraw_behind_starts);
-  EXPECT_TRUE(TrainConfig::fromYaml(TrainConfig::resolve("dubins_hallway", "gcp2", YAML::Load("{redraw_behind_starts: true}")).toYaml())
-                  .redraw_behind_starts);
+  EXPECT_TRUE(
+      TrainConfig::fromYaml(TrainConfig::resolve("dubins_hallway", "gcp2", YAML::Load("{redraw_behind_starts: true}")).toYaml())
+          .redraw_behind_starts);
   YAML::Node before = dubins.toYaml();
   before.remove("redraw_behind_starts");
   EXPECT_FALSE(TrainConfig::fromYaml(before).redraw_behind_starts);
   EXPECT_EQ(TrainConfig::resolve("dubins_hallway", "gcp2", YAML::Load("{absorbing_weight: 4}")).her.absorbing_weight, 4);
   EXPECT_NE(messageOf([] {
-              TrainConfig::resolve("dubins_hallway", "gcp2", YAML::Load("{absorbing_terminal: true, absorbing_once: false, absorbing_weight: 4}"));
+              TrainConfig::resolve("dubins_hallway", "gcp2",
+                                   YAML::Load("{absorbing_terminal: true, absorbing_once: false, absorbing_weight: 4}"));
             }).find("absorbing_weight 4 needs absorbing_once: true"),
             std::string::npos);
-  EXPECT_NE(messageOf([] { TrainConfig::resolve("dubins_hallway", "gcp2", YAML::Load("{absorbing_weight: 0}")); }).find("absorbing_weight must be from 1"),
+  EXPECT_NE(messageOf([] {
+              TrainConfig::resolve("dubins_hallway", "gcp2", YAML::Load("{absorbing_weight: 0}"));
+            }).find("absorbing_weight must be from 1"),
             std::string::npos);
 }
 

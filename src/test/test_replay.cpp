@@ -310,28 +310,30 @@ TEST(TwoGoalHer, AbsorbingWeightSamplesTheCrashStepThatManyTimesAsOften) {
   ASSERT_TRUE(crash.absorbingAfter(crash.length() - 1));
   ASSERT_TRUE(clear.absorbing.empty());
   InputBuilder inputs(f.env, true);
-  for (const bool episode_first : {false, true}) for (const int k : {1, 5}) {
-    HerConfig her = HerConfig::parse("both", 0.8f);
-    her.absorbing_terminal = her.absorbing_once = true;
-    her.absorbing_weight = k;
-    her.episode_first = episode_first;
-    EpisodeBuffer buf(1000, f.env, f.counting, AgentSpec::parse("gcp2"), her);
-    buf.add(crash);
-    buf.add(clear);
-    EXPECT_EQ(buf.transitions(), crash.length() + clear.length());  // the weight changes sampling, not what is stored
-    Rng rng(5);
-    const BatchDraws d = buf.drawBatch(20000, rng);
-    std::vector<int> count(static_cast<std::size_t>(crash.length() + clear.length()), 0);
-    for (std::size_t i = 0; i < d.step.size(); ++i) ++count[static_cast<std::size_t>(d.episode[i] * crash.length() + d.step[i])];
-    // uniform over slots: one per step, k for the crash; episode first: half the draws each, then over its slots
-    const double slots = crash.length() + clear.length() + (k - 1);
-    for (std::size_t j = 0; j < count.size(); ++j) {
-      const bool in_crash = static_cast<int>(j) < crash.length(), crash_step = static_cast<int>(j) == crash.length() - 1;
-      const double per_slot = episode_first ? 10000.0 / (in_crash ? crash.length() + k - 1 : clear.length()) : 20000 / slots;
-      const double want = (crash_step ? k : 1) * per_slot;
-      EXPECT_NEAR(count[j], want, 5 * std::sqrt(want)) << "k " << k << " episode_first " << episode_first << " slot " << j;
+  for (const bool episode_first : {false, true})
+    for (const int k : {1, 5}) {
+      HerConfig her = HerConfig::parse("both", 0.8f);
+      her.absorbing_terminal = her.absorbing_once = true;
+      her.absorbing_weight = k;
+      her.episode_first = episode_first;
+      EpisodeBuffer buf(1000, f.env, f.counting, AgentSpec::parse("gcp2"), her);
+      buf.add(crash);
+      buf.add(clear);
+      EXPECT_EQ(buf.transitions(), crash.length() + clear.length());  // the weight changes sampling, not what is stored
+      Rng rng(5);
+      const BatchDraws d = buf.drawBatch(20000, rng);
+      std::vector<int> count(static_cast<std::size_t>(crash.length() + clear.length()), 0);
+      for (std::size_t i = 0; i < d.step.size(); ++i)
+        ++count[static_cast<std::size_t>(d.episode[i] * crash.length() + d.step[i])];
+      // uniform over slots: one per step, k for the crash; episode first: half the draws each, then over its slots
+      const double slots = crash.length() + clear.length() + (k - 1);
+      for (std::size_t j = 0; j < count.size(); ++j) {
+        const bool in_crash = static_cast<int>(j) < crash.length(), crash_step = static_cast<int>(j) == crash.length() - 1;
+        const double per_slot = episode_first ? 10000.0 / (in_crash ? crash.length() + k - 1 : clear.length()) : 20000 / slots;
+        const double want = (crash_step ? k : 1) * per_slot;
+        EXPECT_NEAR(count[j], want, 5 * std::sqrt(want)) << "k " << k << " episode_first " << episode_first << " slot " << j;
+      }
     }
-  }
 }
 
 TEST(TwoGoalHer, ClipFinalCapsTheTargetWhereBgIsFgAndClipAllEverywhere) {

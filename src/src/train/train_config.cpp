@@ -130,8 +130,9 @@ TrainConfig parse(const YAML::Node& n) {
     throw UsageError("absorbing_once needs absorbing_terminal: true (with the repeats of a stuck step not stored, its target "
                      "must not bootstrap from the stuck state); set both or neither");
   if (c.her.absorbing_weight > 1 && !c.her.absorbing_once)
-    throw UsageError("absorbing_weight " + std::to_string(c.her.absorbing_weight) +
-                     " needs absorbing_once: true (it weighs the one stored step of each crash); set absorbing_once or absorbing_weight: 1");
+    throw UsageError(
+        "absorbing_weight " + std::to_string(c.her.absorbing_weight) +
+        " needs absorbing_once: true (it weighs the one stored step of each crash); set absorbing_once or absorbing_weight: 1");
   if (!(c.sac.log_std_min < c.sac.log_std_max))
     throw UsageError("sac.log_std_min (" + text(c.sac.log_std_min) + ") must be below sac.log_std_max (" + text(c.sac.log_std_max) + ")");
   return c;
@@ -203,17 +204,21 @@ std::vector<TrainParam> targetParams() {
                           [](C& c) -> bool& { return c.her.clip_all; }));
   t.push_back(field<bool>("goal_deltas", "absolute-goal environments also feed bg - ag and fg - ag (ours; false: the paper's input)",
                           [](C& c) -> bool& { return c.goal_deltas; }));
-  t.push_back(field<bool>("redraw_behind_starts", "draw a training start again while the plan's first goal is behind the agent (ours)",
+  t.push_back(field<bool>("redraw_behind_starts",
+                          "draw a training start again while the plan's first goal is behind the agent (ours)",
                           [](C& c) -> bool& { return c.redraw_behind_starts; }));
   t.push_back(field<bool>("absorbing_terminal", "end the TD target at absorbing states, a stuck Dubins car (ours)",
                           [](C& c) -> bool& { return c.her.absorbing_terminal; }));
   t.push_back(field<bool>("absorbing_once", "store an absorbing step once, not its repeats until the episode ends (ours; needs absorbing_terminal)",
                           [](C& c) -> bool& { return c.her.absorbing_once; }));
-  t.push_back(field<int>("absorbing_weight", "sample each stored crash step this many times as often as other steps (ours; 1: uniform; needs absorbing_once)",
-                         [](C& c) -> int& { return c.her.absorbing_weight; },
-                         [](const int& k) {
-                           return k >= 1 && k <= 1000 ? std::string() : "absorbing_weight must be from 1 (uniform) to 1000, got " + std::to_string(k);
-                         }));
+  t.push_back(field<int>(
+      "absorbing_weight",
+      "sample each stored crash step this many times as often as other steps (ours; 1: uniform; needs absorbing_once)",
+      [](C& c) -> int& { return c.her.absorbing_weight; },
+      [](const int& k) {
+        return k >= 1 && k <= 1000 ? std::string()
+                                   : "absorbing_weight must be from 1 (uniform) to 1000, got " + std::to_string(k);
+      }));
   t.push_back(field<int>("n_step", "steps per TD target (1: the paper's one-step targets)", [](C& c) -> int& { return c.her.n_step; },
                          [](const int& n) {
                            return n >= 1 && n <= 1000 ? std::string()

@@ -264,7 +264,10 @@ void Trainer::startEpisode(EpisodeTally& tally, EpisodeDriver& driver, EpisodeWr
       continue;
     }
     if (config_.redraw_behind_starts && !env_->goalAhead(driver.obs(), driver.conditioning().first)) {
-      if (tries == 1000) throw UsageError("1000 training starts in a row had the plan's first goal behind the agent (redraw_behind_starts)");
+      if (tries == 1000)
+        throw UsageError(
+            "1000 training starts in a row had the plan's first goal behind the agent; this environment's starts "
+            "cannot satisfy redraw_behind_starts: set it to false");
       continue;
     }
     tally.begin(driver, writer);

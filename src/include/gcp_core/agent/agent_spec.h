@@ -34,9 +34,10 @@ struct HerConfig {
   /// state then). The environment's episode is unchanged. Ours, not in the paper. Config key `absorbing_once`.
   bool absorbing_once = false;
   /// Sample each stored absorbing step (a crash: the step onto a wall, stored once) this many times as often as any
-  /// other stored step (of its episode, under her.sampling: episodes): a fixed priority on the rare transitions that say where
-  /// the walls are, in the spirit of prioritized replay (Schaul et al. 2016) without its TD-error priorities or
-  /// importance weights. 1: uniform. Needs absorbing_once. Ours, not in the paper. Config key `absorbing_weight`.
+  /// other stored step (of its episode, under her.sampling: episodes): a fixed priority on the transitions that say
+  /// where the walls are, in the spirit of prioritized replay (Schaul et al. 2016) without its TD-error priorities
+  /// or importance weights. 1: uniform. Needs absorbing_once. Ours, not in the paper; 4 on Dubins did not hold its
+  /// seeds (issue 10, section 14). Config key `absorbing_weight`.
   int absorbing_weight = 1;
   /// Returns over up to n_step stored steps (1: the paper's one-step targets): the rewards r_t .. r_{t+m-1} of the
   /// relabelled goals, with eq. 5's goal switches inside the window, discounted, then gamma^m V(s_{t+m}). The
