@@ -9,6 +9,11 @@ namespace {
 std::string fmt2(double x, double y) { return "(" + std::to_string(x) + ", " + std::to_string(y) + ")"; }
 }  // namespace
 
+bool goalBehind(const Eigen::Ref<const Vector>& to_goal, const Eigen::Ref<const Vector>& motion) {
+  const float n = to_goal.norm() * motion.norm();
+  return n > 0 && to_goal.dot(motion) < -0.5f * n;
+}
+
 bool Env::reached(const Eigen::Ref<const Matrix>& path, const Eigen::Ref<const Vector>& goal) const {
   const float r2 = goalRadius() * goalRadius();
   for (Eigen::Index k = 0; k < path.cols(); ++k)
@@ -69,9 +74,8 @@ double DubinsHallway::sampleHeading(Rng& rng) const {
 }
 
 bool DubinsHallway::goalAhead(const Eigen::Ref<const Vector>& obs, const Eigen::Ref<const Vector>& goal) const {
-  // obs = (x, y, cos theta, sin theta): the goal within 120 degrees of the heading (goalBehind's rule of the replay)
-  const double dx = goal[0] - obs[0], dy = goal[1] - obs[1], n = std::hypot(dx, dy);
-  return n == 0 || dx * obs[2] + dy * obs[3] >= -0.5 * n;
+  // obs = (x, y, cos theta, sin theta): the goal within 120 degrees of the heading
+  return !goalBehind(goal - obs.head<2>(), obs.tail<2>());
 }
 
 void DubinsHallway::reset(Rng& rng) {

@@ -16,11 +16,6 @@ Matrix stack(const std::vector<Vector>& cols, Eigen::Index rows) {
 }
 }  // namespace
 
-bool goalBehind(const Eigen::Ref<const Vector>& to_goal, const Eigen::Ref<const Vector>& motion) {
-  const float n = to_goal.norm() * motion.norm();
-  return n > 0 && to_goal.dot(motion) < -0.5f * n;
-}
-
 void EpisodeWriter::begin(const Vector& obs, const Vector& ag, const Vector& env_goal) {
   obs_ = {obs};
   ag_ = {ag};

@@ -28,6 +28,10 @@ struct EvalCase {
   Vector goal;
 };
 
+/// True where `to_goal` points more than 120 degrees away from `motion`: reaching the goal means turning round
+/// (a turn into a side corridor is 90 degrees). False when either is zero.
+bool goalBehind(const Eigen::Ref<const Vector>& to_goal, const Eigen::Ref<const Vector>& motion);
+
 /// A goal-conditioned environment with the rules the xGC-MDP needs; deterministic given the seed.
 class Env {
  public:

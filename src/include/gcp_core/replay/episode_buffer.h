@@ -127,10 +127,6 @@ struct BatchDraws {
   Matrix bg, fg;  ///< goal_dim x B
 };
 
-/// True where `to_goal` points more than 120 degrees away from `motion`: reaching the goal means turning round
-/// (a turn into a side corridor is 90 degrees). False when either is zero.
-bool goalBehind(const Eigen::Ref<const Vector>& to_goal, const Eigen::Ref<const Vector>& motion);
-
 /// Replay of whole episodes with relabelling at sample time: two-goal HER on the xGC-MDP for GCP agents,
 /// single-goal HER on the standard GC-MDP otherwise. Rewards and terminals are always recomputed.
 class EpisodeBuffer {
