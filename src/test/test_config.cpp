@@ -123,12 +123,13 @@ TEST(TrainConfig, ReplaySamplingAndGoalOffsetsRoundTripAndOldRunFoldersKeepWhatT
   // the crash stored once, and 0 is refused
   EXPECT_EQ(dubins.her.absorbing_weight, 1);
   EXPECT_EQ(legacy.her.absorbing_weight, 1);
-  // redrawing training starts whose first goal is behind the agent: off by default and in older config.yaml files
-  EXPECT_FALSE(dubins.redraw_behind_starts);
-  EXPECT_TRUE(TrainConfig::resolve("dubins_hallway", "gcp2", YAML::Load("{redraw_behind_starts: true}")).redraw_behind_starts);
-  EXPECT_TRUE(
-      TrainConfig::fromYaml(TrainConfig::resolve("dubins_hallway", "gcp2", YAML::Load("{redraw_behind_starts: true}")).toYaml())
-          .redraw_behind_starts);
+  // redrawing training starts whose first goal is behind the agent: Dubins' default (its YAML), off elsewhere and in
+  // config.yaml files from before the key; src/config/ablations/uniform_starts.yaml turns it off
+  EXPECT_TRUE(dubins.redraw_behind_starts);
+  EXPECT_FALSE(TrainConfig::resolve("snake_maze5", "gcp2", YAML::Node()).redraw_behind_starts);
+  EXPECT_FALSE(TrainConfig::resolve("dubins_hallway", "gcp2", YAML::LoadFile(std::string(GCP_TEST_SOURCE_DIR) + "/../config/ablations/uniform_starts.yaml"))
+                   .redraw_behind_starts);
+  EXPECT_TRUE(TrainConfig::fromYaml(dubins.toYaml()).redraw_behind_starts);
   YAML::Node before = dubins.toYaml();
   before.remove("redraw_behind_starts");
   EXPECT_FALSE(TrainConfig::fromYaml(before).redraw_behind_starts);

@@ -221,7 +221,7 @@ TEST(Training, ExternalStepSourceGivesTheSameRunAndTransitions) {
 
 TEST(Training, RedrawBehindStartsLeavesNoEpisodeStartingWithItsFirstGoalBehindTheCar) {
   // Dubins' random training starts: about a third have the plan's first goal behind the car (issue 10, section 14);
-  // with redraw_behind_starts none is kept, and the run stays the same for a seed
+  // with redraw_behind_starts (Dubins' default) none is kept, and the run stays the same for a seed
   const auto rules = makeEnv(loadEnvConfig("dubins_hallway"));
   auto behind_share = [&rules](const fs::path& dir) {
     std::ifstream in(dir / "transitions.csv");
@@ -246,9 +246,11 @@ TEST(Training, RedrawBehindStartsLeavesNoEpisodeStartingWithItsFirstGoalBehindTh
   opt.transitions = true;
   std::ostringstream log;
   const fs::path plain = tmpdir("behind_plain"), a = tmpdir("behind_a"), b = tmpdir("behind_b");
-  Trainer(tiny("gcp2", 4)).run(plain.string(), log, opt);
-  TrainConfig redraw = tiny("gcp2", 4);
-  redraw.redraw_behind_starts = true;
+  TrainConfig uniform = tiny("gcp2", 4);
+  uniform.redraw_behind_starts = false;
+  Trainer(uniform).run(plain.string(), log, opt);
+  const TrainConfig redraw = tiny("gcp2", 4);
+  ASSERT_TRUE(redraw.redraw_behind_starts);
   Trainer(redraw).run(a.string(), log, opt);
   Trainer(redraw).run(b.string(), log, opt);
   const auto [n_plain, behind_plain] = behind_share(plain);

@@ -73,3 +73,9 @@ train:
   # src/config/ablations/paper_targets.yaml restores the paper's targets.
   absorbing_terminal: true
   absorbing_once: true
+  # Ours, not the paper's (issue 10; docs/results/issue10_probes.md, sections 14 and 15): a training start whose
+  # plan's first goal lies more than 120 degrees from the car's heading is drawn again. The car cannot turn round in
+  # a corridor, so such a task cannot be done: a third of the random starts were so, and 65% of the crashes came
+  # from them. Ten seeds: docs/results/dubins_hallway.md; with uniform starts (src/config/ablations/
+  # uniform_starts.yaml) seed 5 held only 0.91 over its last five evaluations (dubins_hallway_uniform_starts.md).
+  redraw_behind_starts: true
