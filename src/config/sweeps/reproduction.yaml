@@ -7,22 +7,26 @@
 # SAC+HER's discount is the environment's sac_her_gamma (0.995 on SnakeMaze5 and Cartpole, paper A.3).
 # GC-Humanoid-Walk's paper-size grid is humanoid_paper.yaml.
 runs: runs/reproduction
+# The cells run in this order, each agent's seeds in turn: every agent of an environment gets its first five seeds
+# before the four agents that get ten have their other five, so a sweep stopped part-way leaves whole tables.
 cells:
   - env: dubins_hallway
-    agents: [gcp2, gcp_final, sac_her, sac_her_seq]
-    seeds: 0-9
+    agents: [gcp2, sac_her_seq, gcp_final, sac_her, gcp3, gcp4, gcp2_no_bg_her, gcp2_no_fg_her, gcp_final_no_bg_her,
+             gcp_final_no_fg_her]
+    seeds: 0-4
     steps: 200000
   - env: dubins_hallway
-    agents: [gcp3, gcp4, gcp2_no_bg_her, gcp2_no_fg_her, gcp_final_no_bg_her, gcp_final_no_fg_her]
+    agents: [gcp2, sac_her_seq, gcp_final, sac_her]
+    seeds: 5-9
+    steps: 200000
+  - env: gc_cartpole
+    agents: [gcp2, sac_her_seq, gcp_final, sac_her, gcp3, gcp4, gcp2_no_bg_her, gcp2_no_fg_her, gcp_final_no_bg_her,
+             gcp_final_no_fg_her]
     seeds: 0-4
     steps: 200000
   - env: gc_cartpole
-    agents: [gcp2, gcp_final, sac_her, sac_her_seq]
-    seeds: 0-9
-    steps: 200000
-  - env: gc_cartpole
-    agents: [gcp3, gcp4, gcp2_no_bg_her, gcp2_no_fg_her, gcp_final_no_bg_her, gcp_final_no_fg_her]
-    seeds: 0-4
+    agents: [gcp2, sac_her_seq, gcp_final, sac_her]
+    seeds: 5-9
     steps: 200000
   - env: snake_maze5
     agents: [gcp2, gcp3, gcp4, gcp_final, sac_her, sac_her_seq, gcp2_no_bg_her, gcp2_no_fg_her, gcp_final_no_bg_her,
