@@ -127,7 +127,8 @@ TEST(TrainConfig, ReplaySamplingAndGoalOffsetsRoundTripAndOldRunFoldersKeepWhatT
   // config.yaml files from before the key; src/config/ablations/uniform_starts.yaml turns it off
   EXPECT_TRUE(dubins.redraw_behind_starts);
   EXPECT_FALSE(TrainConfig::resolve("snake_maze5", "gcp2", YAML::Node()).redraw_behind_starts);
-  EXPECT_FALSE(TrainConfig::resolve("dubins_hallway", "gcp2", YAML::LoadFile(std::string(GCP_TEST_SOURCE_DIR) + "/../config/ablations/uniform_starts.yaml"))
+  EXPECT_FALSE(TrainConfig::resolve("dubins_hallway", "gcp2",
+                                    YAML::LoadFile(std::string(GCP_TEST_SOURCE_DIR) + "/../config/ablations/uniform_starts.yaml"))
                    .redraw_behind_starts);
   EXPECT_TRUE(TrainConfig::fromYaml(dubins.toYaml()).redraw_behind_starts);
   YAML::Node before = dubins.toYaml();
