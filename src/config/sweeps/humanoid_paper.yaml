@@ -11,6 +11,7 @@ cells:
     agents: [gcp2, gcp3, gcp4, gcp_final, sac_her, sac_her_seq, gcp2_no_bg_her, gcp2_no_fg_her, gcp_final_no_bg_her,
              gcp_final_no_fg_her]
     seeds: 0-4
+    flags: [--eval-episodes, "10"]   # each evaluation case run 10 times, as in the paper (the env's default is 1)
 slurm:
   time: "7-00:00:00"
   sbatch: [--mem=8G]

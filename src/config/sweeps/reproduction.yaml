@@ -5,7 +5,7 @@
 #   scripts/sweep src/config/sweeps/reproduction.yaml                     # this machine, resumable
 #   scripts/sweep src/config/sweeps/reproduction.yaml --backend slurm     # a Slurm cluster (shared file system)
 # SAC+HER's discount is the environment's sac_her_gamma (0.995 on SnakeMaze5 and Cartpole, paper A.3).
-# GC-Humanoid-Walk's paper-size grid is humanoid_paper.yaml.
+# GC-Humanoid-Walk gets this machine's budget (the last cell); its paper-size grid is humanoid_paper.yaml.
 runs: runs/reproduction
 # The cells run in this order, each agent's seeds in turn: every agent of an environment gets its first five seeds
 # before the four agents that get ten have their other five, so a sweep stopped part-way leaves whole tables.
@@ -33,3 +33,11 @@ cells:
              gcp_final_no_fg_her]
     seeds: 0-4
     steps: 150000
+  # GC-Humanoid-Walk at this machine's budget: the paper's 20M steps are about a week per run here (humanoid_paper.yaml
+  # is that grid, for a cluster). 300k steps (250k of them learning, about 4-5 hours a run beside another) for the
+  # two agents of the Humanoid claim (Table 2), three seeds; each evaluation case run 10 times, as in the paper.
+  - env: gc_humanoid_walk
+    agents: [gcp2, sac_her_seq]
+    seeds: 0-2
+    steps: 300000
+    flags: [--eval-episodes, "10", --eval-every, "25000"]
