@@ -1,6 +1,11 @@
 // gcp_train: one training run in process; writes a run folder (config.yaml, train.csv, eval.csv, checkpoint.bin,
 // best.bin, resume.bin), or continues one (--resume DIR).
+#include <signal.h>
+
 #include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -14,6 +19,43 @@
 #include "gcp_core/util/yaml_util.h"
 
 namespace {
+/// The signal that asked the run to stop (0: none). SIGINT or SIGTERM stops it at the next episode end, after
+/// writing resume.bin (RunOptions::stop); a second one ends the process at once.
+std::atomic<int> stop_signal{0};
+
+extern "C" void onStopSignal(int sig) {
+  if (stop_signal.exchange(sig) != 0) {
+    std::signal(sig, SIG_DFL);
+    std::raise(sig);
+  }
+}
+
+void stopOnSignals() {
+  struct sigaction sa {};
+  sa.sa_handler = onStopSignal;
+  sigemptyset(&sa.sa_mask);
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
+}
+
+/// After Trainer::run: 0 when the run is complete, else 128 + the signal that stopped it (the shell's convention).
+int finished(bool complete, const std::string& dir) {
+  if (!complete) return 128 + stop_signal.load();
+  std::cout << "[gcp_train] done: " << dir << "/eval.csv" << std::endl;
+  return 0;
+}
+
+/// --snapshot-seconds, checked.
+double snapshotSeconds(const gcp::agent::Args& args) {
+  const std::string v = args.get("snapshot-seconds", "300");
+  char* end = nullptr;
+  const double s = std::strtod(v.c_str(), &end);
+  if (end == v.c_str() || *end != '\0' || !std::isfinite(s))
+    throw gcp::core::UsageError("--snapshot-seconds " + v +
+                                ": expected a number of seconds (0: at every episode end, -1: only after evaluations)");
+  return s;
+}
+
 /// The command line as typed (words with spaces quoted), for meta.yaml.
 std::string commandLine(int argc, char** argv) {
   std::string s;
@@ -28,12 +70,13 @@ std::string commandLine(int argc, char** argv) {
 int resume(const gcp::agent::Args& args, const std::string& command) {
   using namespace gcp;
   for (const auto& f : args.given())
-    if (f != "resume" && f != "overlap-her" && f != "keep-checkpoints")
+    if (f != "resume" && f != "overlap-her" && f != "keep-checkpoints" && f != "snapshot-seconds")
       throw core::UsageError("--resume continues a run as its config.yaml says; drop --" + f);
   const std::string dir = args.get("resume");
   if (!std::ifstream(dir + "/config.yaml")) throw core::UsageError(dir + " has no config.yaml; is it a gcp_train run folder?");
   const auto cfg = core::TrainConfig::fromYaml(core::loadYamlFile(dir + "/config.yaml"));
   const auto overlap = core::overlapFromName(args.get("overlap-her", "auto"), "--overlap-her");
+  const double snapshot = snapshotSeconds(args);
   core::Trainer trainer(cfg);
   std::cout << "[gcp_train] resume " << dir << " | env " << cfg.env << " | agent " << cfg.agent << " | seed " << cfg.seed << " | steps "
             << cfg.steps << std::endl;
@@ -42,9 +85,9 @@ int resume(const gcp::agent::Args& args, const std::string& command) {
   opt.command = command;
   opt.overlap = overlap;
   opt.keep_checkpoints = args.on("keep-checkpoints");
-  trainer.run(dir, std::cout, opt);
-  std::cout << "[gcp_train] done: " << dir << "/eval.csv" << std::endl;
-  return 0;
+  opt.snapshot_seconds = snapshot;
+  opt.stop = &stop_signal;
+  return finished(trainer.run(dir, std::cout, opt), dir);
 }
 /// "Defaults for ENV and AGENT:" and one line per hyper-parameter with the value a run would get from the
 /// environment's YAML (what "default: the environment's" means above).
@@ -74,14 +117,22 @@ std::string defaultsText(const std::string& env, const std::string& agent) {
 gcp::agent::Args parseArgs(int argc, char** argv) {
   using namespace gcp;
   // one flag per hyper-parameter of core::trainParams() (--steps, --sac-gamma, --her-mode, ...), beside the run's own
-  std::map<std::string, std::string> flags{{"out", "run folder to write (required unless --resume)"},
-                                           {"resume", "DIR: continue the run in DIR from its resume.bin, as its config.yaml says (no other flag but --overlap-her)"},
-                                           {"config", "YAML file of overrides, keys as in config.yaml"},
-                                           {"her", "same as --her-mode"},
-                                           {"planner", core::plannerNames() + " (default: the environment's planner.type)"},
-                                           {"overlap-her", "auto, on or off: complete each next HER batch (its planner calls) on a second thread "
-                                                           "during the update; the run is the same either way (default auto: on only "
-                                                           "for a planner in another process)"}};
+  std::map<std::string, std::string> flags{
+      {"out", "run folder to write (required unless --resume)"},
+      {"resume",
+       "DIR: continue the run in DIR from its resume.bin, as its config.yaml says (no other flag but --overlap-her, "
+       "--keep-checkpoints, --snapshot-seconds)"},
+      {"snapshot-seconds",
+       "write resume.bin at the first episode end this many seconds after the last (default 300; 0: every "
+       "episode end; -1: only after evaluations); the run is the same either way. SIGINT or SIGTERM "
+       "stops a run at its next episode end, resume.bin written (a second one at once)"},
+      {"config", "YAML file of overrides, keys as in config.yaml"},
+      {"her", "same as --her-mode"},
+      {"planner", core::plannerNames() + " (default: the environment's planner.type)"},
+      {"overlap-her",
+       "auto, on or off: complete each next HER batch (its planner calls) on a second thread "
+       "during the update; the run is the same either way (default auto: on only "
+       "for a planner in another process)"}};
   std::map<std::string, std::string> switches{{"force", "replace the run already in --out (without it such a folder is refused)"},
                                               {"transitions", "also write transitions.csv, every stored step (default false)"},
                                               {"keep-checkpoints", "also keep each evaluation's checkpoint as "
@@ -145,6 +196,7 @@ YAML::Node overridesOf(const gcp::agent::Args& args) {
 
 int main(int argc, char** argv) {
   gcp::core::keepLargeAllocationsOnTheHeap();
+  stopOnSignals();
   using namespace gcp;
   return agent::runTool("gcp_train", [&] {
     const agent::Args args = parseArgs(argc, argv);
@@ -154,6 +206,7 @@ int main(int argc, char** argv) {
     }
     if (args.has("resume")) return resume(args, commandLine(argc, argv));
     const auto overlap = core::overlapFromName(args.get("overlap-her", "auto"), "--overlap-her");
+    const double snapshot = snapshotSeconds(args);
     const YAML::Node over = overridesOf(args);
     auto cfg = core::TrainConfig::resolve(args.get("env", "dubins_hallway"), args.get("agent", "gcp2"), over);
     core::selectPlanner(cfg.env_config, args.get("planner", ""));  // recorded in config.yaml with the environment
@@ -171,8 +224,8 @@ int main(int argc, char** argv) {
     opt.keep_checkpoints = args.on("keep-checkpoints");
     opt.overwrite = args.on("force");
     opt.overlap = overlap;
-    trainer.run(args.get("out"), std::cout, opt);
-    std::cout << "[gcp_train] done: " << args.get("out") << "/eval.csv" << std::endl;
-    return 0;
+    opt.snapshot_seconds = snapshot;
+    opt.stop = &stop_signal;
+    return finished(trainer.run(args.get("out"), std::cout, opt), args.get("out"));
   });
 }

@@ -27,6 +27,8 @@ cases:
   - {interface: gcp_train flags, args: "{train} --seed -3 --out {tmp}/o", expect: "expected an integer >= 0, got '-3'"}
   - {interface: gcp_train flags, args: "{train} --seed 1.5 --out {tmp}/o", expect: "expected an integer >= 0"}
   - {interface: gcp_train flags, args: "{train} --overlap-her sometimes --out {tmp}/o", expect: "--overlap-her must be auto, on or off, not 'sometimes'"}
+  - {interface: gcp_train flags, args: "{train} --snapshot-seconds soon --out {tmp}/o", expect: "--snapshot-seconds soon: expected a number of seconds"}
+  - {interface: gcp_train flags, args: "{train} --resume {run} --snapshot-seconds nan", expect: "--snapshot-seconds nan: expected a number of seconds"}
   - {interface: gcp_train flags, args: "{train} --threads 0 --out {tmp}/o", expect: "threads must be in [1, 256]"}
   - {interface: gcp_train flags, args: "{train} --threads 100000 --out {tmp}/o", expect: "threads must be in [1, 256]"}
   - {interface: gcp_train flags, args: "{train} --random-steps -1 --out {tmp}/o", expect: "random_steps must be >= 0"}

@@ -1,6 +1,6 @@
-// Nothing lost on a crash: gcp_train killed with SIGKILL and resumed ends with the run an uninterrupted process
-// makes, byte for byte; damaged state files are named and the previous good one is used; a folder that holds a
-// run is not overwritten by accident.
+// Nothing lost on a crash: gcp_train killed with SIGKILL, or stopped by SIGTERM, and resumed ends with the run an
+// uninterrupted process makes, byte for byte; damaged state files are named and the previous good one is used; a
+// folder that holds a run is not overwritten by accident.
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 #include <fcntl.h>
@@ -66,21 +66,24 @@ class Resume : public ::testing::Test {
 fs::path Resume::dir_;
 int Resume::full_ms_ = 0;
 
-/// Start gcp_train on `out` and SIGKILL it `delay` after its first resume state appears.
-void startAndKill(const std::string& cmd, const fs::path& out, std::chrono::milliseconds delay) {
+/// Start gcp_train on `out` (its output to `log`) and send it `sig` `delay` after its first resume state appears;
+/// returns its wait status.
+int startAndKill(const std::string& cmd, const fs::path& out, std::chrono::milliseconds delay, int sig = SIGKILL,
+                 const std::string& log = "/dev/null") {
   const pid_t pid = ::fork();
-  ASSERT_GE(pid, 0);
+  if (pid < 0) return -1;
   if (pid == 0) {
-    ::execl("/bin/sh", "sh", "-c", ("exec " + cmd + " >/dev/null 2>&1").c_str(), static_cast<char*>(nullptr));
+    ::execl("/bin/sh", "sh", "-c", ("exec " + cmd + " >" + log + " 2>&1").c_str(), static_cast<char*>(nullptr));
     ::_exit(127);
   }
   const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(120);
   while (!fs::exists(out / "resume.bin") && std::chrono::steady_clock::now() < give_up)
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   std::this_thread::sleep_for(delay);
-  ::kill(pid, SIGKILL);  // the shell exec'd gcp_train, so this is gcp_train itself
+  ::kill(pid, sig);  // the shell exec'd gcp_train, so this is gcp_train itself
   int status = 0;
   ::waitpid(pid, &status, 0);
+  return status;
 }
 }  // namespace
 
@@ -107,6 +110,30 @@ TEST_F(Resume, KilledTwiceAtRandomPointsAndResumedGivesTheUninterruptedRunByteFo
   const Result again = run(resume);  // nothing left to do
   EXPECT_EQ(again.code, 0) << again.out;
   EXPECT_NE(again.out.find("is complete (12000 steps); nothing to resume"), std::string::npos) << again.out;
+}
+
+// SIGTERM (what a sweep, Slurm at its time limit or `kill` sends) stops gcp_train at the next episode end with
+// resume.bin written and exit status 143; the resumed run is the uninterrupted one, byte for byte.
+TEST_F(Resume, StoppedBySigtermAtAnEpisodeEndAndResumedGivesTheUninterruptedRun) {
+  const fs::path out = dir_ / "terminated", log = dir_ / "terminated.log";
+  const int status = startAndKill(command(out), out, std::chrono::milliseconds(full_ms_ / 4), SIGTERM, log.string());
+  ASSERT_TRUE(WIFEXITED(status)) << "gcp_train did not exit by itself on SIGTERM (wait status " << status << ")";
+  EXPECT_EQ(WEXITSTATUS(status), 128 + SIGTERM);
+  const std::string said = gcp::core::readFile(log);
+  const auto at = said.find("] stopped at step ");
+  ASSERT_NE(at, std::string::npos) << said;
+  const long step = std::stol(said.substr(at + 18));
+  EXPECT_GT(step, 0);
+  EXPECT_LT(step, 12000);
+  EXPECT_NE(said.find("gcp_train --resume " + out.string() + " continues it exactly"), std::string::npos) << said;
+  const YAML::Node meta = YAML::LoadFile((out / "meta.yaml").string());
+  ASSERT_EQ(meta["sessions"].size(), 1u);
+  EXPECT_NE(meta["sessions"][0]["end"].as<std::string>(), "");
+  EXPECT_EQ(meta["sessions"][0]["stopped"].as<std::string>(), "signal 15 at step " + std::to_string(step));
+  const Result r = run(std::string(GCP_TRAIN) + " --resume " + out.string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("resuming " + out.string() + " at step " + std::to_string(step)), std::string::npos) << r.out;
+  expectSameRun(dir_ / "full", out);
 }
 
 TEST_F(Resume, ADamagedResumeStateIsNamedAndThePreviousGoodOneIsUsed) {

@@ -2,6 +2,8 @@
 // complete, and its checkpoint evaluates to the figure the run logged.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -57,6 +59,51 @@ TEST(Training, SameSeedGivesByteIdenticalEvalCsv) {
     EXPECT_NE(strip(gcp::core::readFile(a / "train.csv")), strip(gcp::core::readFile(c / "train.csv")));  // the seed matters
     for (const auto& d : {a, b, c}) fs::remove_all(d);
   }
+}
+
+// A snapshot at every episode end (RunOptions::snapshot_seconds 0, the HER batch overlapped) and a stop asked for
+// mid-episode (what gcp_train's SIGTERM handler does) leave the run unchanged: it stops at the next episode end with
+// resume.bin written, and the resumed run is the uninterrupted one byte for byte.
+TEST(Training, TimedSnapshotsAndAStopAtAnEpisodeEndLeaveTheRunUnchanged) {
+  struct StopAt : TrainObserver {
+    std::atomic<int>* flag = nullptr;
+    long at = 0;
+    void onStep(const TrainProgress& p) override {
+      if (p.step == at) flag->store(15);
+    }
+  };
+  const fs::path a = tmpdir("stop_a"), b = tmpdir("stop_b");
+  std::ostringstream log_a, log_b;
+  EXPECT_TRUE(Trainer(tiny("gcp2", 6)).run(a.string(), log_a));
+  std::atomic<int> stop{0};
+  StopAt at900;
+  at900.flag = &stop;
+  at900.at = 900;
+  RunOptions o;
+  o.snapshot_seconds = 0;
+  o.overlap = RunOptions::Overlap::On;
+  o.stop = &stop;
+  o.observer = &at900;
+  EXPECT_FALSE(Trainer(tiny("gcp2", 6)).run(b.string(), log_b, o));
+  const std::string said = log_b.str();
+  const auto at = said.find("stopped at step ");
+  ASSERT_NE(at, std::string::npos) << said;
+  const long stopped = std::stol(said.substr(at + 16));
+  EXPECT_GT(stopped, 900);  // the episode under way at step 900 ends first: Dubins episodes are at most 50 steps
+  EXPECT_LE(stopped, 950);
+  EXPECT_NE(gcp::core::readFile(b / "meta.yaml").find("stopped: signal 15 at step " + std::to_string(stopped)),
+            std::string::npos);
+  const std::string evals = gcp::core::readFile(b / "eval.csv");
+  EXPECT_EQ(std::count(evals.begin(), evals.end(), '\n'), 3);  // header, 0 and 500
+  RunOptions resume;
+  resume.resume = true;
+  EXPECT_TRUE(Trainer(TrainConfig::fromYaml(YAML::LoadFile((b / "config.yaml").string()))).run(b.string(), log_b, resume));
+  EXPECT_EQ(gcp::core::comparable(a / "eval.csv"), gcp::core::comparable(b / "eval.csv"));
+  EXPECT_EQ(gcp::core::withoutWallClock(gcp::core::readFile(a / "train.csv")),
+            gcp::core::withoutWallClock(gcp::core::readFile(b / "train.csv")));
+  for (const char* f : {"checkpoint.bin", "best.bin", "value.csv"})
+    EXPECT_EQ(gcp::core::readFile(a / f), gcp::core::readFile(b / f)) << f;
+  for (const auto& d : {a, b}) fs::remove_all(d);
 }
 
 TEST(Training, CheckpointReproducesTheLastEvaluation) {

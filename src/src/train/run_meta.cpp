@@ -53,8 +53,10 @@ RunMeta::RunMeta(const std::filesystem::path& dir, const std::string& command, i
   write();
 }
 
-void RunMeta::finish() {
-  doc_["sessions"][doc_["sessions"].size() - 1]["end"] = utcNow();
+void RunMeta::finish(const std::string& stopped) {
+  YAML::Node session = doc_["sessions"][doc_["sessions"].size() - 1];
+  session["end"] = utcNow();
+  if (!stopped.empty()) session["stopped"] = stopped;
   write();
 }
 

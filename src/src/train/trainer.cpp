@@ -1,5 +1,6 @@
 #include "gcp_core/train/trainer.h"
 
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <future>
@@ -44,7 +45,7 @@ struct Trainer::Logs {
   TransitionsCsv transitions;
 };
 
-void Trainer::run(const std::string& out, std::ostream& log, const RunOptions& options) {
+bool Trainer::run(const std::string& out, std::ostream& log, const RunOptions& options) {
   const fs::path dir(out);
   const RunFolderLock lock(out);
   TrainProgress progress;
@@ -57,7 +58,7 @@ void Trainer::run(const std::string& out, std::ostream& log, const RunOptions& o
   progress.steps = config_.steps;
   if (progress.step >= config_.steps) {
     log << "[" << options.log_prefix << "] " << out << " is complete (" << config_.steps << " steps); nothing to resume" << std::endl;
-    return;
+    return true;
   }
   RunMeta meta(dir, options.command, config_.threads, r != nullptr);
   ProgressLine line(log, options.log_prefix, config_.progress_seconds, config_.steps, progress.step);
@@ -70,6 +71,7 @@ void Trainer::run(const std::string& out, std::ostream& log, const RunOptions& o
   };
   if (r == nullptr) evaluateAt(0);
   EpisodeWriter writer(config_.her.absorbing_once);
+  auto last_snapshot = std::chrono::steady_clock::now();
   for (long step = progress.step; step < config_.steps; ++step) {
     if (!std::exchange(in_episode, true)) startEpisode(tally, driver, writer, logs.train);
     const auto [bg, fg] = driver.conditioning();
@@ -95,14 +97,29 @@ void Trainer::run(const std::string& out, std::ostream& log, const RunOptions& o
     if (done % config_.eval_every == 0) evaluateAt(done);
     progress.step = done;
     progress.steps_per_second = line.rate(done);
-    if (snapshot_due && !in_episode) saveResume(out, progress, tally, logs);  // nothing in progress to keep
-    snapshot_due = snapshot_due && in_episode;
+    const bool stopping = options.stop != nullptr && options.stop->load() != 0;
+    const bool timely =
+        options.snapshot_seconds >= 0 &&
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - last_snapshot).count() >= options.snapshot_seconds;
+    if ((snapshot_due || timely || stopping) && !in_episode) {  // nothing in progress to keep
+      saveResume(out, progress, tally, logs);
+      last_snapshot = std::chrono::steady_clock::now();
+      snapshot_due = false;
+      if (stopping && done < config_.steps) {
+        meta.finish("signal " + std::to_string(options.stop->load()) + " at step " + std::to_string(done));
+        log << "[" << options.log_prefix << "] stopped at step " << done << "/" << config_.steps << " (signal "
+            << options.stop->load() << "), at an episode end: " << out << "/resume.bin holds the run; gcp_train --resume " << out
+            << " continues it exactly" << std::endl;
+        return false;
+      }
+    }
     if (options.observer != nullptr) options.observer->onStep(progress);
     line.tick(done, progress.success_rate);
   }
   if (config_.steps % config_.eval_every != 0) evaluateAt(config_.steps);
   saveResume(out, progress, tally, logs);  // a resume of a finished run has nothing left to do
   meta.finish();
+  return true;
 }
 
 std::optional<StateReader> Trainer::openFolder(const std::string& out, std::ostream& log, const RunOptions& options,

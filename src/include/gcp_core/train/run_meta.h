@@ -12,8 +12,8 @@ class RunMeta {
  public:
   /// Writes DIR/meta.yaml now (the session's end still empty); `resumed`: keep the sessions already there.
   RunMeta(const std::filesystem::path& dir, const std::string& command, int threads, bool resumed);
-  /// The session's end time.
-  void finish();
+  /// The session's end time; `stopped`, when given, says why it ended early (session's `stopped:`).
+  void finish(const std::string& stopped = "");
 
  private:
   void write() const;

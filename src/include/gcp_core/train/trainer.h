@@ -1,4 +1,5 @@
 #pragma once
+#include <atomic>
 #include <iosfwd>
 #include <memory>
 #include <optional>
@@ -53,6 +54,13 @@ struct RunOptions {
   /// second thread while the update runs. The run is the same, byte for byte, either way. Auto: where the
   /// planner answers from another process (Planner::remote()), whose round trips it then hides.
   enum class Overlap { Auto, On, Off } overlap = Overlap::Auto;
+  /// Also write resume.bin at the first episode end once this many seconds have passed since the last one (0: at
+  /// every episode end; negative: only after evaluations), so that a killed run loses little even where
+  /// evaluations are far apart. Snapshots only write files: the run is the same, byte for byte, whatever this is.
+  double snapshot_seconds = 300;
+  /// Set (to a signal's number, asynchronously: gcp_train's SIGINT/SIGTERM handler) to stop the run at the next
+  /// episode end, after writing resume.bin; run() then returns false. nullptr: the run goes to its end.
+  const std::atomic<int>* stop = nullptr;
 };
 
 /// RunOptions::Overlap from its name (auto, on, off); otherwise UsageError naming `what` (the flag or parameter).
@@ -73,8 +81,9 @@ class Trainer {
   /// `planner`: the planner of the acting-time tracker and of HER's bg' (nullptr: the environment's own).
   explicit Trainer(TrainConfig config, std::unique_ptr<Planner> planner = nullptr);
   /// Train config.steps environment steps, writing out/config.yaml, train.csv, eval.csv, checkpoint.bin, best.bin,
-  /// resume.bin; or continue them (options.resume).
-  void run(const std::string& out, std::ostream& log, const RunOptions& options = {});
+  /// resume.bin; or continue them (options.resume). Returns true when the run is complete, false when options.stop
+  /// stopped it (resume.bin written: options.resume continues it exactly).
+  bool run(const std::string& out, std::ostream& log, const RunOptions& options = {});
 
   const TrainConfig& config() const { return config_; }
   Policy& policy() { return *policy_; }
