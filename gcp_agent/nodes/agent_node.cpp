@@ -9,6 +9,7 @@
 //   ~call_timeout (double, 60)   s before a service call to sim_node or planner_node is given up and retried
 //   ~wait_limit (double, 600)    s a node may stay away (warned about every 10 s) before the agent gives up
 //   ~state_timeout (double, 10)  s for sim_node's state after an action; then the episode is dropped (sim lost)
+//   ~stop_grace (double, 1)      the same once a stop is asked for (SIGINT, SIGTERM): sim_node stopped with the agent
 //  train (writes the run folder gcp_train writes):
 //   ~out (string, required)      run folder
 //   ~env (string, dubins_hallway), ~agent (string, gcp2), ~seed (int, 0): as gcp_train; sim_node's ~seed must match
@@ -28,15 +29,24 @@
 //   ~out (string, "")            folder to write results.csv into, as gcp_eval --out does (byte-identical)
 // Publishes every bg switch on goal_switch, gcp_msgs/TrainingStatus on status at 1 Hz (latched; the last
 // one when done), and logs progress.
+// Stopping: in train mode SIGINT or SIGTERM (roslaunch's Ctrl-C, kill) or rosnode kill stops the run at the next
+// episode end with resume.bin written, as gcp_train does; where sim_node stops with the agent (roslaunch stops every
+// node at once) the episode in progress is dropped after ~stop_grace (1 s) without a state, and the run stops there.
+// The exit status is then 128 + the signal (rosnode kill: SIGTERM's); resume:=true (or auto) continues the run. A
+// second signal shuts the node down at once. In execute mode a signal ends the episodes at once.
 #include <ros/ros.h>
 
+#include <atomic>
+#include <csignal>
 #include <filesystem>
+#include <thread>
 
 #include "gcp_core/env/registry.h"
 #include "gcp_core/train/evaluator.h"
 #include "gcp_core/train/run_folder.h"
 #include "gcp_core/train/trainer.h"
 #include "gcp_core/util/allocator.h"
+#include "gcp_core/util/stop_signals.h"
 #include "gcp_core/util/strict_param.h"
 #include "gcp_core/util/yaml_util.h"
 #include "ros/reporter.h"
@@ -44,6 +54,36 @@
 #include "ros/ros_sim.h"
 
 namespace gcp::agent {
+namespace {
+/// The signal that asked the node to stop (0: none): the training run's RunOptions::stop and RosSim's patience.
+std::atomic<int> stop_signal{0};
+/// Train mode: the first signal stops the run where it can save; otherwise (execute mode, a second signal) the node
+/// shuts down at once, as roscpp's own SIGINT handler does.
+std::atomic<bool> training{false};
+
+extern "C" void onStopSignal(int sig) {
+  if (stop_signal.exchange(sig) != 0 || !training.load()) ros::requestShutdown();  // a flag: safe in a handler
+}
+
+/// While training: a shutdown asked for over ROS (rosnode kill) is a stop too, as SIGTERM is.
+class ShutdownIsAStop {
+ public:
+  ShutdownIsAStop()
+      : watch_([this] {
+          while (!done_.load() && ros::ok()) std::this_thread::sleep_for(std::chrono::milliseconds(100));
+          int none = 0;
+          if (!done_.load()) stop_signal.compare_exchange_strong(none, SIGTERM);
+        }) {}
+  ~ShutdownIsAStop() {
+    done_.store(true);
+    watch_.join();
+  }
+
+ private:
+  std::atomic<bool> done_{false};
+  std::thread watch_;
+};
+}  // namespace
 
 /// A rosparam value as YAML (ints, doubles, booleans, strings and lists of them).
 YAML::Node toYaml(XmlRpc::XmlRpcValue v, const std::string& name) {  // a copy: XmlRpcValue converts only when non-const
@@ -95,14 +135,16 @@ bool resumeWanted(ros::NodeHandle& pnh, const std::string& run) {
   throw core::UsageError("~resume must be true, false or auto");
 }
 
-/// ~call_timeout, ~wait_limit and ~state_timeout.
+/// ~call_timeout, ~wait_limit, ~state_timeout and ~stop_grace; waits end early once a stop is asked for.
 Patience patience(const ros::NodeHandle& pnh) {
   Patience p;
   p.call_s = core::strictParam(pnh, "call_timeout", p.call_s);
   p.total_s = core::strictParam(pnh, "wait_limit", p.total_s);
   p.state_s = core::strictParam(pnh, "state_timeout", p.state_s);
-  if (!(p.call_s > 0) || !(p.total_s > 0) || !(p.state_s > 0))
-    throw core::UsageError("~call_timeout, ~wait_limit and ~state_timeout must be > 0 seconds");
+  p.stop_grace_s = core::strictParam(pnh, "stop_grace", p.stop_grace_s);
+  if (!(p.call_s > 0) || !(p.total_s > 0) || !(p.state_s > 0) || !(p.stop_grace_s > 0))
+    throw core::UsageError("~call_timeout, ~wait_limit, ~state_timeout and ~stop_grace must be > 0 seconds");
+  p.stop = &stop_signal;
   return p;
 }
 
@@ -123,7 +165,9 @@ void connect(const std::string& planner, RosSim& sim, Reporter& reporter, int li
   reporter.waitForListeners(listeners, 30);
 }
 
-void train(ros::NodeHandle& nh, ros::NodeHandle& pnh, const std::string& planner, const std::string& planner_type, int listeners, bool linger) {
+/// Returns false where a signal (or rosnode kill) stopped the run before its end.
+bool train(ros::NodeHandle& nh, ros::NodeHandle& pnh, const std::string& planner, const std::string& planner_type, int listeners,
+           bool linger) {
   const std::string run = core::strictParam<std::string>(pnh, "out", "");
   if (run.empty()) throw core::UsageError("~out is required in train mode: the run folder to write");
   const std::string env = core::strictParam<std::string>(pnh, "env", "dubins_hallway");
@@ -151,11 +195,18 @@ void train(ros::NodeHandle& nh, ros::NodeHandle& pnh, const std::string& planner
   opt.log_prefix = "agent_node";
   opt.command = "agent_node " + ros::this_node::getName() + " (train.launch; its parameters: rosparam get " + ros::this_node::getName() + ")";
   opt.transitions = core::strictParam(pnh, "transitions", false);
-  core::train(cfg, remotePlanner(nh, planner, cfg, wait), run, log, opt);
+  opt.stop = &stop_signal;
+  bool complete = false;
+  {
+    const ShutdownIsAStop watch;
+    complete = core::train(cfg, remotePlanner(nh, planner, cfg, wait), run, log, opt);
+  }
+  if (!complete) return false;  // the trainer said where it stopped and how to resume
   reporter.publish(true);
   ROS_INFO("agent_node: done: %s/eval.csv (success_rate %g at step %ld), %lu goal switches published", run.c_str(),
            reporter.progress().success_rate, cfg.steps, static_cast<unsigned long>(reporter.switches()));
   if (linger) ros::waitForShutdown();  // the publishers, and so the latched status, live in this scope
+  return true;
 }
 
 void execute(ros::NodeHandle& nh, ros::NodeHandle& pnh, const std::string& planner, const std::string& planner_type, int listeners, bool linger) {
@@ -209,7 +260,8 @@ void execute(ros::NodeHandle& nh, ros::NodeHandle& pnh, const std::string& plann
   if (linger) ros::waitForShutdown();
 }
 
-void runNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
+/// The node's work; false where a stop ended a training run before its end.
+bool runNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
   const auto mode = core::strictParam<std::string>(pnh, "mode", "execute");
   const auto planner = core::strictParam<std::string>(pnh, "planner", "service");
   const auto planner_type = core::strictParam<std::string>(pnh, "planner_type", "");
@@ -217,22 +269,36 @@ void runNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
   const bool linger = core::strictParam(pnh, "linger", false);
   if (mode != "train" && mode != "execute") throw core::UsageError("~mode must be train or execute, got '" + mode + "'");
   if (planner != "service" && planner != "local") throw core::UsageError("~planner must be service or local, got '" + planner + "'");
-  if (mode == "train")
-    train(nh, pnh, planner, planner_type, listeners, linger);
-  else
+  if (mode != "train") {
     execute(nh, pnh, planner, planner_type, listeners, linger);
+    return true;
+  }
+  training.store(true);
+  return train(nh, pnh, planner, planner_type, listeners, linger);
 }
 
 }  // namespace gcp::agent
 
 int main(int argc, char** argv) {
   gcp::core::keepLargeAllocationsOnTheHeap();
-  ros::init(argc, argv, "agent_node");
+  ros::init(argc, argv, "agent_node", ros::init_options::NoSigintHandler);  // ours: a training run saves first
+  gcp::core::onStopSignals(gcp::agent::onStopSignal);
   ros::NodeHandle nh, pnh("~");
   ros::AsyncSpinner spinner(2);
   spinner.start();
   try {
-    gcp::agent::runNode(nh, pnh);
+    if (!gcp::agent::runNode(nh, pnh)) return 128 + gcp::agent::stop_signal.load();
+  } catch (const gcp::core::SourceLost& e) {  // a node stopped with the agent where the run could not save
+    const int sig = gcp::agent::stop_signal.load();
+    if (sig == 0) {
+      ROS_FATAL("agent_node: %s", e.what());
+      return 2;
+    }
+    ROS_WARN(
+        "agent_node: stopped (signal %d) before the run could save: %s; where its folder has a resume.bin (written every "
+        "snapshot_seconds, 300 s by default), resume:=true continues from it",
+        sig, e.what());
+    return 128 + sig;
   } catch (const std::exception& e) {
     ROS_FATAL("agent_node: %s", e.what());
     return 2;

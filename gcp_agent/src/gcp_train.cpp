@@ -1,6 +1,5 @@
 // gcp_train: one training run in process; writes a run folder (config.yaml, train.csv, eval.csv, checkpoint.bin,
 // best.bin, resume.bin), or continues one (--resume DIR).
-#include <signal.h>
 
 #include <algorithm>
 #include <atomic>
@@ -16,6 +15,7 @@
 #include "gcp_core/env/registry.h"
 #include "gcp_core/train/trainer.h"
 #include "gcp_core/util/allocator.h"
+#include "gcp_core/util/stop_signals.h"
 #include "gcp_core/util/yaml_util.h"
 
 namespace {
@@ -28,14 +28,6 @@ extern "C" void onStopSignal(int sig) {
     std::signal(sig, SIG_DFL);
     std::raise(sig);
   }
-}
-
-void stopOnSignals() {
-  struct sigaction sa {};
-  sa.sa_handler = onStopSignal;
-  sigemptyset(&sa.sa_mask);
-  sigaction(SIGINT, &sa, nullptr);
-  sigaction(SIGTERM, &sa, nullptr);
 }
 
 /// After Trainer::run: 0 when the run is complete, else 128 + the signal that stopped it (the shell's convention).
@@ -196,7 +188,7 @@ YAML::Node overridesOf(const gcp::agent::Args& args) {
 
 int main(int argc, char** argv) {
   gcp::core::keepLargeAllocationsOnTheHeap();
-  stopOnSignals();
+  gcp::core::onStopSignals(onStopSignal);
   using namespace gcp;
   return agent::runTool("gcp_train", [&] {
     const agent::Args args = parseArgs(argc, argv);

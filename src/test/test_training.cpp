@@ -266,6 +266,102 @@ TEST(Training, ExternalStepSourceGivesTheSameRunAndTransitions) {
   for (const auto& d : {a, b}) fs::remove_all(d);
 }
 
+namespace {
+/// DeferredSource whose simulator stops once: its step `lose_step` (counted over the run) or, from step
+/// `lose_reset` on, its next reset throws SourceLost, as RosSim does when sim_node stops. With `stop` the stop is
+/// asked for first: roslaunch signals the agent and sim_node at once.
+class StoppingSource : public DeferredSource {
+ public:
+  using DeferredSource::DeferredSource;
+  EpisodeStart reset(Rng& draw) override {
+    if (lose_reset >= 0 && steps >= lose_reset && !lost) lose("no reset");
+    return DeferredSource::reset(draw);
+  }
+  StepResult finish() override {
+    if (steps == lose_step && !lost) lose("no state");
+    return DeferredSource::finish();
+  }
+  long lose_step = -1, lose_reset = -1;
+  std::atomic<int>* stop = nullptr;
+  bool lost = false;
+
+ private:
+  void lose(const std::string& what) {
+    lost = true;
+    if (stop != nullptr) stop->store(2);
+    throw SourceLost(what);
+  }
+};
+}  // namespace
+
+// agent_node stopped with its simulator (roslaunch's Ctrl-C): the episode in progress is dropped, as any lost
+// episode is, and the run stops there with resume.bin written instead of waiting for a simulator that is gone; the
+// resumed run is the one that dropped the episode and went on, byte for byte. A reset that fails once the stop is
+// asked for (the agent waited for a sim_node that is gone) stops it at the episode end before: resumed, it is the
+// run that lost nothing.
+TEST(Training, AStopWhoseSimulatorStopsTooEndsWhereTheRunCanResume) {
+  const fs::path a = tmpdir("drop_a"), b = tmpdir("drop_b"), c = tmpdir("drop_c"), plain = tmpdir("drop_plain");
+  const TrainConfig cfg = tiny("gcp2", 6);
+  std::ostringstream log;
+  RunOptions opt;
+  opt.overlap = RunOptions::Overlap::On;  // the prefetched HER batch of the dropped step is given back too
+  auto run = [&](const fs::path& dir, StepSource& src, std::atomic<int>* stop, bool resume) {
+    RunOptions o = opt;
+    o.source = &src;
+    o.stop = stop;
+    o.resume = resume;
+    return Trainer(resume ? TrainConfig::fromYaml(YAML::LoadFile((dir / "config.yaml").string())) : cfg)
+        .run(dir.string(), log, o);
+  };
+  StoppingSource lost_a(cfg);  // the simulator lost mid-episode at step 700, no stop: the run drops the episode and goes on
+  lost_a.lose_step = 700;
+  EXPECT_TRUE(run(a, lost_a, nullptr, false));
+  EXPECT_NE(log.str().find("warning: no state at step 700; the episode in progress is dropped"), std::string::npos) << log.str();
+
+  std::atomic<int> stop_b{0};  // the same with the stop asked for: the run ends at once, at step 700
+  StoppingSource lost_b(cfg);
+  lost_b.lose_step = 700;
+  lost_b.stop = &stop_b;
+  log.str("");
+  EXPECT_FALSE(run(b, lost_b, &stop_b, false));
+  EXPECT_NE(log.str().find("stopped at step 700/1500 (signal 2), the episode in progress dropped (its simulator stopped too)"),
+            std::string::npos)
+      << log.str();
+  EXPECT_EQ(log.str().find("warning: no state"), std::string::npos);  // a stop, not a lost simulator to wait for
+  EXPECT_NE(gcp::core::readFile(b / "meta.yaml").find("stopped: signal 2 at step 700"), std::string::npos);
+  DeferredSource back_b(cfg);
+  EXPECT_TRUE(run(b, back_b, nullptr, true));
+
+  std::atomic<int> stop_c{0};  // a reset after step 1000 fails with the stop asked for
+  StoppingSource lost_c(cfg);
+  lost_c.lose_reset = 1000;
+  lost_c.stop = &stop_c;
+  log.str("");
+  EXPECT_FALSE(run(c, lost_c, &stop_c, false));
+  const std::string said = log.str();
+  const auto at = said.find("stopped at step ");
+  ASSERT_NE(at, std::string::npos) << said;
+  const long stopped = std::stol(said.substr(at + 16));
+  EXPECT_GE(stopped, 1000);
+  EXPECT_LE(stopped, 1050);  // the first episode end from 1000 on: Dubins episodes are at most 50 steps
+  EXPECT_NE(said.find("(signal 2), at an episode end (no reset)"), std::string::npos) << said;
+  DeferredSource back_c(cfg);
+  EXPECT_TRUE(run(c, back_c, nullptr, true));
+  DeferredSource whole(cfg);
+  EXPECT_TRUE(run(plain, whole, nullptr, false));
+
+  for (const auto& [x, y] : {std::pair{a, b}, std::pair{plain, c}}) {
+    EXPECT_EQ(gcp::core::comparable(x / "eval.csv"), gcp::core::comparable(y / "eval.csv")) << y;
+    EXPECT_EQ(gcp::core::withoutWallClock(gcp::core::readFile(x / "train.csv")),
+              gcp::core::withoutWallClock(gcp::core::readFile(y / "train.csv")))
+        << y;
+    for (const char* f : {"checkpoint.bin", "best.bin", "value.csv"})
+      EXPECT_EQ(gcp::core::readFile(x / f), gcp::core::readFile(y / f)) << y << f;
+  }
+  EXPECT_NE(gcp::core::readFile(a / "checkpoint.bin"), gcp::core::readFile(plain / "checkpoint.bin"));  // the drop matters
+  for (const auto& d : {a, b, c, plain}) fs::remove_all(d);
+}
+
 TEST(Training, RedrawBehindStartsLeavesNoEpisodeStartingWithItsFirstGoalBehindTheCar) {
   // Dubins' random training starts: about a third have the plan's first goal behind the car (issue 10, section 14);
   // with redraw_behind_starts (Dubins' default) none is kept, and the run stays the same for a seed

@@ -7,7 +7,9 @@
 #include <gtest/gtest.h>
 #include <ros/ros.h>
 
+#include <cstdio>
 #include <cstdlib>
+#include <fstream>
 #include <map>
 #include <mutex>
 #include <vector>
@@ -139,6 +141,28 @@ inline void killNode(const std::string& exe, const std::string& name) {
   // "[a]gent_node": the pattern must not match the shell that runs pkill, whose command line holds it
   const std::string cmd = "pkill -KILL -f '[" + exe.substr(0, 1) + "]" + exe.substr(1) + " .*__name:=" + name + " .*/" + run_id + "/'";
   ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+}
+
+/// The pid of the node `name` of this launch, found as killNode finds it; -1 when there is none.
+inline long nodePid(const std::string& exe, const std::string& name) {
+  std::string run_id;
+  if (!ros::param::get("/run_id", run_id)) return -1;
+  const std::string cmd = "pgrep -f '[" + exe.substr(0, 1) + "]" + exe.substr(1) + " .*__name:=" + name + " .*/" + run_id + "/'";
+  FILE* p = popen(cmd.c_str(), "r");
+  if (p == nullptr) return -1;
+  long pid = -1;
+  if (std::fscanf(p, "%ld", &pid) != 1) pid = -1;
+  pclose(p);
+  return pid;
+}
+
+/// Whether the process `pid` still runs (a zombie, exited but not yet reaped by roslaunch, does not).
+inline bool running(long pid) {
+  std::ifstream stat("/proc/" + std::to_string(pid) + "/stat");
+  std::string line;
+  if (!std::getline(stat, line)) return false;
+  const auto close = line.rfind(')');  // pid (comm) state ...: comm may hold spaces
+  return close != std::string::npos && close + 2 < line.size() && line[close + 2] != 'Z';
 }
 
 }  // namespace gcp::test

@@ -3,11 +3,14 @@
 #pragma once
 #include <ros/ros.h>
 
+#include <atomic>
 #include <future>
 #include <memory>
 #include <stdexcept>
 #include <string>
 #include <thread>
+
+#include "gcp_core/train/step_source.h"
 
 namespace gcp::agent {
 
@@ -17,6 +20,11 @@ struct Patience {
   double state_s = 10;    ///< sim_node's state after an action (lock-step)
   double total_s = 600;   ///< the server's absence altogether, then the caller gives up with an error
   double warn_every_s = 10;
+  /// Set (to a signal's number) when the node is asked to stop: waits for an absent node end then (callPatiently
+  /// with core::SourceLost, RosSim's state after stop_grace_s), so that the run stops while it can still save.
+  const std::atomic<int>* stop = nullptr;
+  double stop_grace_s = 1;
+  int stopping() const { return stop != nullptr ? stop->load() : 0; }
 };
 
 /// One call of `client`, given up on after `seconds` (the thread making it is left to finish or fail on its own;
@@ -39,13 +47,17 @@ bool callWithin(const ros::ServiceClient& client, Srv& srv, double seconds) {
 
 /// Call the service `name` through `client` until it answers: where the call fails or times out, a new persistent
 /// client waits for the service to come back, with a warning (what it waits for, for how long) every
-/// warn_every_s. Throws std::runtime_error after total_s without an answer, or at shutdown.
+/// warn_every_s. Throws std::runtime_error after total_s without an answer, or at shutdown; core::SourceLost where
+/// a call fails once a stop is asked for (p.stop).
 template <class Srv>
 void callPatiently(ros::ServiceClient& client, Srv& srv, const std::string& name, const std::string& who, const Patience& p) {
   const ros::WallTime start = ros::WallTime::now();
   ros::WallTime warned = start;
   while (ros::ok()) {
     if (client.isValid() && callWithin(client, srv, p.call_s)) return;
+    if (p.stopping() != 0)
+      throw core::SourceLost(who + "'s service " + name + " did not answer after the stop (signal " +
+                             std::to_string(p.stopping()) + ")");
     const double waited = (ros::WallTime::now() - start).toSec();
     if (waited > p.total_s)
       throw std::runtime_error(who + "'s service " + name + " has not answered for " + std::to_string(static_cast<int>(waited)) +
@@ -59,6 +71,9 @@ void callPatiently(ros::ServiceClient& client, Srv& srv, const std::string& name
     client = nh.serviceClient<Srv>(name, true);
     client.waitForExistence(ros::Duration(1.0));
   }
+  if (p.stopping() != 0)
+    throw core::SourceLost("shutting down (signal " + std::to_string(p.stopping()) + ") while waiting for " + who +
+                           "'s service " + name);
   throw std::runtime_error("shutting down while waiting for " + who + "'s service " + name);
 }
 

@@ -4,6 +4,8 @@
 
 #include <chrono>
 #include <cmath>
+#include <optional>
+#include <sstream>
 #include <stdexcept>
 
 #include "msg_util.h"
@@ -19,6 +21,8 @@ RosSim::RosSim(ros::NodeHandle& nh, const core::Env& rules, const Patience& pati
 void RosSim::connect(double seconds) {
   const ros::WallTime give_up = ros::WallTime::now() + ros::WallDuration(seconds);
   while (ros::ok() && (!reset_.exists() || action_pub_.getNumSubscribers() == 0 || state_sub_.getNumPublishers() == 0)) {
+    if (patience_.stopping() != 0)
+      throw core::SourceLost("sim_node not connected at the stop (signal " + std::to_string(patience_.stopping()) + ")");
     if (ros::WallTime::now() > give_up)
       throw std::runtime_error("sim_node not connected within " + std::to_string(static_cast<int>(seconds)) +
                                " s (reset service, state and action topics): is it running, in lockstep mode?");
@@ -121,6 +125,9 @@ void RosSim::onState(const gcp_msgs::State& s) {
 }
 
 gcp_msgs::State RosSim::next(std::uint32_t episode, std::uint32_t step) {
+  using Clock = std::chrono::steady_clock;
+  const Clock::time_point since = Clock::now();
+  std::optional<Clock::time_point> stop_seen;  // a stop asked for: sim_node, stopped with the agent, gets stop_grace_s
   std::unique_lock<std::mutex> l(m_);
   for (;;) {
     while (!states_.empty()) {
@@ -128,10 +135,20 @@ gcp_msgs::State RosSim::next(std::uint32_t episode, std::uint32_t step) {
       states_.pop_front();
       if (s.episode == episode && s.step == step) return s;
     }
-    const auto wait = std::chrono::duration<double>(patience_.state_s);
-    if (!cv_.wait_for(l, wait, [&] { return !states_.empty() || !ros::ok(); }) || !ros::ok())
-      throw core::SourceLost("sim_node sent no state for episode " + std::to_string(episode) + " step " + std::to_string(step) +
-                             " within " + std::to_string(static_cast<int>(patience_.state_s)) + " s (did it die or stop?)");
+    const Clock::time_point now = Clock::now();
+    if (!stop_seen && patience_.stopping() != 0) stop_seen = now;
+    const auto waited = [&](Clock::time_point t) { return std::chrono::duration<double>(now - t).count(); };
+    const std::string lost = "sim_node sent no state for episode " + std::to_string(episode) + " step " + std::to_string(step);
+    if (!ros::ok()) throw core::SourceLost(lost + " before the node shut down");
+    if (stop_seen && waited(*stop_seen) >= patience_.stop_grace_s) {
+      std::ostringstream m;
+      m << lost << " within " << patience_.stop_grace_s << " s of the stop (signal " << patience_.stopping() << ")";
+      throw core::SourceLost(m.str());
+    }
+    if (waited(since) >= patience_.state_s)
+      throw core::SourceLost(lost + " within " + std::to_string(static_cast<int>(patience_.state_s)) +
+                             " s (did it die or stop?)");
+    cv_.wait_for(l, std::chrono::milliseconds(50), [&] { return !states_.empty(); });  // the stop flag cannot notify
   }
 }
 

@@ -72,15 +72,35 @@ bool Trainer::run(const std::string& out, std::ostream& log, const RunOptions& o
   if (r == nullptr) evaluateAt(0);
   EpisodeWriter writer(config_.her.absorbing_once);
   auto last_snapshot = std::chrono::steady_clock::now();
+  const auto stopping = [&] { return options.stop != nullptr && options.stop->load() != 0; };
+  // A stop asked for: resume.bin written where nothing is in progress (an episode end, or the episode in progress
+  // `dropped` because its simulator stopped too), and run() returns false. `why`: what the source said, if anything.
+  auto stopAt = [&](long done, bool dropped, const std::string& why) {
+    saveResume(out, progress, tally, logs);
+    meta.finish("signal " + std::to_string(options.stop->load()) + " at step " + std::to_string(done));
+    log << "[" << options.log_prefix << "] stopped at step " << done << "/" << config_.steps << " (signal "
+        << options.stop->load() << "), " << (dropped ? "the episode in progress dropped" : "at an episode end")
+        << (why.empty() ? "" : " (" + why + ")") << ": " << out << "/resume.bin holds the run; gcp_train --resume " << out
+        << " continues it exactly" << std::endl;
+    return false;
+  };
   for (long step = progress.step; step < config_.steps; ++step) {
-    if (!std::exchange(in_episode, true)) startEpisode(tally, driver, writer, logs.train);
+    if (!std::exchange(in_episode, true)) {
+      try {
+        startEpisode(tally, driver, writer, logs.train);
+      } catch (const SourceLost& e) {  // a source gives up waiting for its simulator only when a stop is asked for
+        if (!stopping()) throw;
+        return stopAt(progress.step, false, e.what());
+      }
+    }
     const auto [bg, fg] = driver.conditioning();
     const Vector obs = driver.obs(), ag = driver.achievedGoal();  // s_t, as the step moves the driver on
     const Vector action = step < config_.random_steps ? randomAction() : policy_->act(obs, ag, bg, fg, false, rngs_.act);
     driver.send(action);
     // the update sees only finished episodes, none of which this step can change
     if (step + 1 > config_.random_steps && buffer_->transitions() > 0) learn(logs.train, progress);
-    if (!receive(driver, options.observer, step)) {  // the simulator was lost: this step again, in a new episode
+    if (!receive(driver, options.observer, step, options.stop)) {  // the simulator was lost: this step again, in a new episode
+      if (stopping()) return stopAt(progress.step, true, "its simulator stopped too");  // as the run would go on: a new episode
       in_episode = false;
       --step;
       continue;
@@ -97,21 +117,14 @@ bool Trainer::run(const std::string& out, std::ostream& log, const RunOptions& o
     if (done % config_.eval_every == 0) evaluateAt(done);
     progress.step = done;
     progress.steps_per_second = line.rate(done);
-    const bool stopping = options.stop != nullptr && options.stop->load() != 0;
     const bool timely =
         options.snapshot_seconds >= 0 &&
         std::chrono::duration<double>(std::chrono::steady_clock::now() - last_snapshot).count() >= options.snapshot_seconds;
-    if ((snapshot_due || timely || stopping) && !in_episode) {  // nothing in progress to keep
+    if (!in_episode && stopping() && done < config_.steps) return stopAt(done, false, "");  // nothing in progress to keep
+    if ((snapshot_due || timely) && !in_episode) {
       saveResume(out, progress, tally, logs);
       last_snapshot = std::chrono::steady_clock::now();
       snapshot_due = false;
-      if (stopping && done < config_.steps) {
-        meta.finish("signal " + std::to_string(options.stop->load()) + " at step " + std::to_string(done));
-        log << "[" << options.log_prefix << "] stopped at step " << done << "/" << config_.steps << " (signal "
-            << options.stop->load() << "), at an episode end: " << out << "/resume.bin holds the run; gcp_train --resume " << out
-            << " continues it exactly" << std::endl;
-        return false;
-      }
     }
     if (options.observer != nullptr) options.observer->onStep(progress);
     line.tick(done, progress.success_rate);
@@ -258,12 +271,12 @@ void Trainer::finishEpisode(const EpisodeTally& tally, const EpisodeDriver& driv
   buffer_->add(writer.finish());
 }
 
-bool Trainer::receive(EpisodeDriver& driver, TrainObserver* observer, long step) {
+bool Trainer::receive(EpisodeDriver& driver, TrainObserver* observer, long step, const std::atomic<int>* stop) {
   try {
     driver.receive(observer);
     return true;
   } catch (const SourceLost& e) {
-    if (log_ != nullptr)
+    if (log_ != nullptr && (stop == nullptr || stop->load() == 0))  // stopping: the run stops there instead, and says so
       *log_ << "[" << log_prefix_ << "] warning: " << e.what() << " at step " << step
             << "; the episode in progress is dropped and a new one started when the simulator answers" << std::endl;
     return false;

@@ -58,8 +58,11 @@ struct RunOptions {
   /// every episode end; negative: only after evaluations), so that a killed run loses little even where
   /// evaluations are far apart. Snapshots only write files: the run is the same, byte for byte, whatever this is.
   double snapshot_seconds = 300;
-  /// Set (to a signal's number, asynchronously: gcp_train's SIGINT/SIGTERM handler) to stop the run at the next
-  /// episode end, after writing resume.bin; run() then returns false. nullptr: the run goes to its end.
+  /// Set (to a signal's number, asynchronously: gcp_train's and agent_node's SIGINT/SIGTERM handlers) to stop the
+  /// run at the next episode end, after writing resume.bin; run() then returns false. Where the source loses its
+  /// simulator meanwhile (roslaunch stops sim_node with the agent), or gives up waiting for it with SourceLost (a
+  /// source does so only once this is set), the episode in progress is dropped, as any lost episode is, and the run
+  /// stops there. nullptr: the run goes to its end.
   const std::atomic<int>* stop = nullptr;
 };
 
@@ -122,8 +125,8 @@ class Trainer {
                      TrainProgress& progress);
   /// A training episode's start; where the planner refuses its start and goal, noted, and another is drawn.
   void startEpisode(EpisodeTally& tally, EpisodeDriver& driver, EpisodeWriter& writer, TrainCsv& csv);
-  /// The driver's receive(); false (logged) where the source lost its simulator.
-  bool receive(EpisodeDriver& driver, TrainObserver* observer, long step);
+  /// The driver's receive(); false where the source lost its simulator (logged unless a stop is asked for: `stop`).
+  bool receive(EpisodeDriver& driver, TrainObserver* observer, long step, const std::atomic<int>* stop);
   /// Log the first planner refusal of each kind (episode start, acting, HER's bg') with its query.
   void noteRefusal(const std::string& kind, const std::string& message);
   struct Logs;
@@ -151,10 +154,11 @@ class Trainer {
 };
 
 /// One training run into the folder `out`: what gcp_train does, and agent_node's train mode through ROS
-/// (options.source: sim_node; `planner`: planner_node's client, or nullptr for the environment's own).
-inline void train(const TrainConfig& config, std::unique_ptr<Planner> planner, const std::string& out, std::ostream& log,
+/// (options.source: sim_node; `planner`: planner_node's client, or nullptr for the environment's own). Returns
+/// Trainer::run's answer: true when the run is complete, false when options.stop stopped it.
+inline bool train(const TrainConfig& config, std::unique_ptr<Planner> planner, const std::string& out, std::ostream& log,
                   const RunOptions& options = {}) {
-  Trainer(config, std::move(planner)).run(out, log, options);
+  return Trainer(config, std::move(planner)).run(out, log, options);
 }
 
 }  // namespace gcp::core
