@@ -1,0 +1,10 @@
+git: 7ab1423
+build:
+  type: Release
+  flags: " -O3 -DNDEBUG -march=native -Wall -Wextra -Werror -Wno-deprecated-copy -Wno-class-memaccess -Wno-maybe-uninitialized"
+cpu: AMD EPYC
+threads: 1
+sessions:
+  - command: /work/main/runs/reproduction/.bin/gcp_train --env dubins_hallway --agent gcp4 --seed 0 --steps 200000 --threads 1 --out runs/reproduction/dubins_hallway/gcp4_s0 --force
+    start: 2026-12-21T23:14:58Z
+    end: 2026-12-21T23:32:43Z
