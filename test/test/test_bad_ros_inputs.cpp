@@ -246,6 +246,7 @@ TEST(BadRosInputs, NodesStartedWithBadParametersStopWithExitCode2AndSayWhich) {
       {"gcp_agent agent_node", "_mode:=train _out:=" + run + " _force:=maybe", "~force has the wrong type"},
       {"gcp_agent agent_node", "_mode:=train _out:=" + run + " _overlap_her:=sometimes", "~overlap_her must be auto, on or off"},
       {"gcp_agent agent_node", "_mode:=train _out:=" + run + " _call_timeout:=-1", "must be > 0 seconds"},
+      {"gcp_agent agent_node", "_mode:=train _out:=" + run + " _stop_grace:=0", "~stop_grace must be > 0 seconds"},
       {"gcp_agent agent_node", "_mode:=train _out:=" + run + " _listeners:=many", "~listeners has the wrong type"},
       {"gcp_agent agent_node", "_mode:=train _out:=" + run + " _resume:=true", "has no config.yaml"},
       {"gcp_agent agent_node", "_mode:=execute", "~run is required in execute mode"},
