@@ -33,7 +33,8 @@
 // episode end with resume.bin written, as gcp_train does; where sim_node stops with the agent (roslaunch stops every
 // node at once) the episode in progress is dropped after ~stop_grace (1 s) without a state, and the run stops there.
 // The exit status is then 128 + the signal (rosnode kill: SIGTERM's); resume:=true (or auto) continues the run. A
-// second signal shuts the node down at once. In execute mode a signal ends the episodes at once.
+// second signal shuts the node down at once, as does a signal in execute mode or outside the training run itself
+// (connecting, lingering after it).
 #include <ros/ros.h>
 
 #include <atomic>
@@ -57,8 +58,8 @@ namespace gcp::agent {
 namespace {
 /// The signal that asked the node to stop (0: none): the training run's RunOptions::stop and RosSim's patience.
 std::atomic<int> stop_signal{0};
-/// Train mode: the first signal stops the run where it can save; otherwise (execute mode, a second signal) the node
-/// shuts down at once, as roscpp's own SIGINT handler does.
+/// While a training run goes: the first signal stops it where it can save; otherwise (execute mode, connecting,
+/// lingering after the run, a second signal) the node shuts down at once, as roscpp's own SIGINT handler does.
 std::atomic<bool> training{false};
 
 extern "C" void onStopSignal(int sig) {
@@ -196,10 +197,13 @@ bool train(ros::NodeHandle& nh, ros::NodeHandle& pnh, const std::string& planner
   opt.command = "agent_node " + ros::this_node::getName() + " (train.launch; its parameters: rosparam get " + ros::this_node::getName() + ")";
   opt.transitions = core::strictParam(pnh, "transitions", false);
   opt.stop = &stop_signal;
+  if (stop_signal.load() != 0) return false;  // stopped while connecting: nothing trained, nothing to save
   bool complete = false;
   {
+    training.store(true);  // from here on a signal stops the run where it can save
     const ShutdownIsAStop watch;
     complete = core::train(cfg, remotePlanner(nh, planner, cfg, wait), run, log, opt);
+    training.store(false);  // lingering or leaving: a signal shuts the node down at once
   }
   if (!complete) return false;  // the trainer said where it stopped and how to resume
   reporter.publish(true);
@@ -273,7 +277,6 @@ bool runNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
     execute(nh, pnh, planner, planner_type, listeners, linger);
     return true;
   }
-  training.store(true);
   return train(nh, pnh, planner, planner_type, listeners, linger);
 }
 
