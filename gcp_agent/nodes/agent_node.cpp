@@ -61,6 +61,8 @@ std::atomic<int> stop_signal{0};
 /// While a training run goes: the first signal stops it where it can save; otherwise (execute mode, connecting,
 /// lingering after the run, a second signal) the node shuts down at once, as roscpp's own SIGINT handler does.
 std::atomic<bool> training{false};
+/// ~mode train (for what a stop says).
+bool train_mode = false;
 
 extern "C" void onStopSignal(int sig) {
   if (stop_signal.exchange(sig) != 0 || !training.load()) ros::requestShutdown();  // a flag: safe in a handler
@@ -273,7 +275,8 @@ bool runNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
   const bool linger = core::strictParam(pnh, "linger", false);
   if (mode != "train" && mode != "execute") throw core::UsageError("~mode must be train or execute, got '" + mode + "'");
   if (planner != "service" && planner != "local") throw core::UsageError("~planner must be service or local, got '" + planner + "'");
-  if (mode != "train") {
+  train_mode = mode == "train";
+  if (!train_mode) {
     execute(nh, pnh, planner, planner_type, listeners, linger);
     return true;
   }
@@ -297,10 +300,13 @@ int main(int argc, char** argv) {
       ROS_FATAL("agent_node: %s", e.what());
       return 2;
     }
-    ROS_WARN(
-        "agent_node: stopped (signal %d) before the run could save: %s; where its folder has a resume.bin (written every "
-        "snapshot_seconds, 300 s by default), resume:=true continues from it",
-        sig, e.what());
+    if (gcp::agent::train_mode)
+      ROS_WARN(
+          "agent_node: stopped (signal %d) before the run could save: %s; where its folder has a resume.bin (written every "
+          "snapshot_seconds, 300 s by default), resume:=true continues from it",
+          sig, e.what());
+    else
+      ROS_INFO("agent_node: stopped (signal %d) in the middle of an episode: %s", sig, e.what());
     return 128 + sig;
   } catch (const std::exception& e) {
     ROS_FATAL("agent_node: %s", e.what());
