@@ -32,15 +32,14 @@
 // Stopping: in train mode SIGINT or SIGTERM (roslaunch's Ctrl-C, kill) or rosnode kill stops the run at the next
 // episode end with resume.bin written, as gcp_train does; where sim_node stops with the agent (roslaunch stops every
 // node at once) the episode in progress is dropped after ~stop_grace (1 s) without a state, and the run stops there.
-// The exit status is then 128 + the signal (rosnode kill: SIGTERM's); resume:=true (or auto) continues the run. A
-// second signal shuts the node down at once, as does a signal in execute mode or outside the training run itself
+// The exit status is then 128 + the signal (rosnode kill: SIGTERM's, as RosSim records it); resume:=true (or auto) continues the
+// run. A second signal shuts the node down at once, as does a signal in execute mode or outside the training run itself
 // (connecting, lingering after it).
 #include <ros/ros.h>
 
 #include <atomic>
 #include <csignal>
 #include <filesystem>
-#include <thread>
 
 #include "gcp_core/env/registry.h"
 #include "gcp_core/train/evaluator.h"
@@ -67,25 +66,6 @@ bool train_mode = false;
 extern "C" void onStopSignal(int sig) {
   if (stop_signal.exchange(sig) != 0 || !training.load()) ros::requestShutdown();  // a flag: safe in a handler
 }
-
-/// While training: a shutdown asked for over ROS (rosnode kill) is a stop too, as SIGTERM is.
-class ShutdownIsAStop {
- public:
-  ShutdownIsAStop()
-      : watch_([this] {
-          while (!done_.load() && ros::ok()) std::this_thread::sleep_for(std::chrono::milliseconds(100));
-          int none = 0;
-          if (!done_.load()) stop_signal.compare_exchange_strong(none, SIGTERM);
-        }) {}
-  ~ShutdownIsAStop() {
-    done_.store(true);
-    watch_.join();
-  }
-
- private:
-  std::atomic<bool> done_{false};
-  std::thread watch_;
-};
 }  // namespace
 
 /// A rosparam value as YAML (ints, doubles, booleans, strings and lists of them).
@@ -202,8 +182,7 @@ bool train(ros::NodeHandle& nh, ros::NodeHandle& pnh, const std::string& planner
   if (stop_signal.load() != 0) return false;  // stopped while connecting: nothing trained, nothing to save
   bool complete = false;
   {
-    training.store(true);  // from here on a signal stops the run where it can save
-    const ShutdownIsAStop watch;
+    training.store(true);  // from here on a signal stops the run where it can save (a ROS shutdown too: RosSim)
     complete = core::train(cfg, remotePlanner(nh, planner, cfg, wait), run, log, opt);
     training.store(false);  // lingering or leaving: a signal shuts the node down at once
   }

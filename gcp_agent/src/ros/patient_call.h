@@ -4,6 +4,7 @@
 #include <ros/ros.h>
 
 #include <atomic>
+#include <csignal>
 #include <future>
 #include <memory>
 #include <stdexcept>
@@ -22,9 +23,17 @@ struct Patience {
   double warn_every_s = 10;
   /// Set (to a signal's number) when the node is asked to stop: waits for an absent node end then (callPatiently
   /// with core::SourceLost, RosSim's state after stop_grace_s), so that the run stops while it can still save.
-  const std::atomic<int>* stop = nullptr;
+  std::atomic<int>* stop = nullptr;
   double stop_grace_s = 1;
   int stopping() const { return stop != nullptr ? stop->load() : 0; }
+  /// ROS shuts down (rosnode kill, a second signal): a stop too, as SIGTERM is, where there is a stop to ask for
+  /// (false: none, the caller fails as before).
+  bool shutdownIsAStop() const {
+    if (stop == nullptr) return false;
+    int none = 0;
+    stop->compare_exchange_strong(none, SIGTERM);
+    return true;
+  }
 };
 
 /// One call of `client`, given up on after `seconds` (the thread making it is left to finish or fail on its own;
@@ -71,7 +80,7 @@ void callPatiently(ros::ServiceClient& client, Srv& srv, const std::string& name
     client = nh.serviceClient<Srv>(name, true);
     client.waitForExistence(ros::Duration(1.0));
   }
-  if (p.stopping() != 0)
+  if (p.shutdownIsAStop())
     throw core::SourceLost("shutting down (signal " + std::to_string(p.stopping()) + ") while waiting for " + who +
                            "'s service " + name);
   throw std::runtime_error("shutting down while waiting for " + who + "'s service " + name);

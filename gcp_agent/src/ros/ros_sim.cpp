@@ -139,7 +139,10 @@ gcp_msgs::State RosSim::next(std::uint32_t episode, std::uint32_t step) {
     if (!stop_seen && patience_.stopping() != 0) stop_seen = now;
     const auto waited = [&](Clock::time_point t) { return std::chrono::duration<double>(now - t).count(); };
     const std::string lost = "sim_node sent no state for episode " + std::to_string(episode) + " step " + std::to_string(step);
-    if (!ros::ok()) throw core::SourceLost(lost + " before the node shut down");
+    if (!ros::ok()) {
+      patience_.shutdownIsAStop();  // the run stops here, where it can save
+      throw core::SourceLost(lost + " before the node shut down");
+    }
     if (stop_seen && waited(*stop_seen) >= patience_.stop_grace_s) {
       std::ostringstream m;
       m << lost << " within " << patience_.stop_grace_s << " s of the stop (signal " << patience_.stopping() << ")";
