@@ -66,10 +66,16 @@ class Resume : public ::testing::Test {
 fs::path Resume::dir_;
 int Resume::full_ms_ = 0;
 
-/// Start gcp_train on `out` (its output to `log`) and send it `sig` `delay` after its first resume state appears;
-/// returns its wait status.
+/// Start gcp_train on `out` (its output to `log`) and send it `sig` `delay` after its first resume state appears
+/// (one it wrote: a resumed run's folder holds the killed process's already); returns its wait status.
 int startAndKill(const std::string& cmd, const fs::path& out, std::chrono::milliseconds delay, int sig = SIGKILL,
                  const std::string& log = "/dev/null") {
+  const auto started = fs::file_time_type::clock::now();
+  const auto written = [&] {
+    std::error_code e;
+    const auto t = fs::last_write_time(out / "resume.bin", e);
+    return !e && t >= started;
+  };
   const pid_t pid = ::fork();
   if (pid < 0) return -1;
   if (pid == 0) {
@@ -77,8 +83,7 @@ int startAndKill(const std::string& cmd, const fs::path& out, std::chrono::milli
     ::_exit(127);
   }
   const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(120);
-  while (!fs::exists(out / "resume.bin") && std::chrono::steady_clock::now() < give_up)
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  while (!written() && std::chrono::steady_clock::now() < give_up) std::this_thread::sleep_for(std::chrono::milliseconds(5));
   std::this_thread::sleep_for(delay);
   ::kill(pid, sig);  // the shell exec'd gcp_train, so this is gcp_train itself
   int status = 0;
