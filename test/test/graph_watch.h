@@ -132,23 +132,30 @@ inline bool waitStep(GraphWatch& watch, std::uint64_t step, double seconds) {
   return false;
 }
 
-/// SIGKILL the process of the node `name` of this launch, as a crash would. roslaunch gives a node the arguments
-/// __name:=name and __log:=.../RUN_ID/name-N.log: matching the launch's /run_id leaves alone any other graph on the
-/// machine (a user's training, another test) whose node has the same name.
-inline void killNode(const std::string& exe, const std::string& name) {
+/// The pgrep / pkill -f pattern (quoted for the shell) of the node `name`, executable `exe`, of this launch; "" without
+/// a /run_id (not under roslaunch). roslaunch gives a node the arguments __name:=name and __log:=.../RUN_ID/name-N.log:
+/// matching the launch's /run_id leaves alone any other graph on the machine (a user's training, another test) whose
+/// node has the same name.
+inline std::string nodePattern(const std::string& exe, const std::string& name) {
   std::string run_id;
-  ASSERT_TRUE(ros::param::get("/run_id", run_id)) << "no /run_id: not under roslaunch?";
+  if (!ros::param::get("/run_id", run_id)) return "";
   // "[a]gent_node": the pattern must not match the shell that runs pkill, whose command line holds it
-  const std::string cmd = "pkill -KILL -f '[" + exe.substr(0, 1) + "]" + exe.substr(1) + " .*__name:=" + name + " .*/" + run_id + "/'";
+  return "'[" + exe.substr(0, 1) + "]" + exe.substr(1) + " .*__name:=" + name + " .*/" + run_id + "/'";
+}
+
+/// SIGKILL the process of the node `name` of this launch (nodePattern), as a crash would.
+inline void killNode(const std::string& exe, const std::string& name) {
+  const std::string pattern = nodePattern(exe, name);
+  ASSERT_FALSE(pattern.empty()) << "no /run_id: not under roslaunch?";
+  const std::string cmd = "pkill -KILL -f " + pattern;
   ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
 }
 
-/// The pid of the node `name` of this launch, found as killNode finds it; -1 when there is none.
+/// The pid of the node `name` of this launch (nodePattern); -1 when there is none.
 inline long nodePid(const std::string& exe, const std::string& name) {
-  std::string run_id;
-  if (!ros::param::get("/run_id", run_id)) return -1;
-  const std::string cmd = "pgrep -f '[" + exe.substr(0, 1) + "]" + exe.substr(1) + " .*__name:=" + name + " .*/" + run_id + "/'";
-  FILE* p = popen(cmd.c_str(), "r");
+  const std::string pattern = nodePattern(exe, name);
+  if (pattern.empty()) return -1;
+  FILE* p = popen(("pgrep -f " + pattern).c_str(), "r");
   if (p == nullptr) return -1;
   long pid = -1;
   if (std::fscanf(p, "%ld", &pid) != 1) pid = -1;
