@@ -12,6 +12,7 @@
 #include <fstream>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <vector>
 
 #include "gcp_core/env/env.h"
@@ -24,6 +25,7 @@ class GraphWatch {
     state_sub_ = nh.subscribe<gcp_msgs::State>("state", 1000, [this](const gcp_msgs::StateConstPtr& s) {
       std::lock_guard<std::mutex> l(m_);
       states_[{s->episode, s->step}] = *s;
+      latest_ = *s;
       last_state_ = ros::WallTime::now();
       if (first_state_.isZero()) first_state_ = last_state_;
     });
@@ -79,6 +81,11 @@ class GraphWatch {
     for (const auto& kv : states_) n += kv.first.second > 0;
     return n;
   }
+  /// The state that arrived last; none before the first.
+  std::optional<gcp_msgs::State> latest() {
+    std::lock_guard<std::mutex> l(m_);
+    return latest_;
+  }
   ros::WallTime firstState() {
     std::lock_guard<std::mutex> l(m_);
     return first_state_;
@@ -110,6 +117,7 @@ class GraphWatch {
   std::mutex m_;
   ros::WallTime first_state_, last_state_;
   std::map<std::pair<std::uint32_t, std::uint32_t>, gcp_msgs::State> states_;
+  std::optional<gcp_msgs::State> latest_;
   std::vector<gcp_msgs::GoalSwitch> switches_;
   gcp_msgs::TrainingStatusConstPtr status_;
   int running_reports_ = 0;

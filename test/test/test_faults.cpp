@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <ros/ros.h>
 #include <rosgraph_msgs/Log.h>
+#include <signal.h>
 
 #include <filesystem>
 #include <fstream>
@@ -22,6 +23,24 @@ std::string lastLine(const fs::path& p) {
     if (!line.empty()) last = line;
   return last;
 }
+
+/// SIGKILL sim_node while a training episode is in progress, so that the agent is left waiting for a state that never
+/// comes. Killed between episodes, the agent would wait in its reset call instead and lose nothing: sim_node is first
+/// stopped (SIGSTOP), what it sent is let arrive, and it is killed only if its last state left the episode going;
+/// otherwise it goes on (SIGCONT) and the next try comes a moment later. False if no try found an episode going.
+bool killSimMidEpisode(gcp::test::GraphWatch& watch) {
+  const long pid = gcp::test::nodePid("sim_node", "sim");
+  if (pid <= 0) return false;
+  for (int tries = 0; tries < 100; ++tries) {
+    if (::kill(static_cast<pid_t>(pid), SIGSTOP) != 0) return false;
+    ros::WallDuration(0.3).sleep();  // the states already sent (the agent's state_timeout is 3 s)
+    const auto s = watch.latest();
+    if (s && s->step > 0 && !s->terminal && !s->truncated) return ::kill(static_cast<pid_t>(pid), SIGKILL) == 0;
+    ::kill(static_cast<pid_t>(pid), SIGCONT);
+    ros::WallDuration(0.1).sleep();
+  }
+  return false;
+}
 }  // namespace
 
 TEST(Faults, KilledSimPlannerAndAgentAreSurvivedAndTheRunFinishesItsBudget) {
@@ -39,7 +58,7 @@ TEST(Faults, KilledSimPlannerAndAgentAreSurvivedAndTheRunFinishesItsBudget) {
   ASSERT_TRUE(ros::param::get("~steps", steps));
   // statuses come at 1 Hz, which is hundreds of steps here: the kills are thousands of steps apart
   ASSERT_TRUE(gcp::test::waitStep(watch, 1000, 120)) << "the agent did not train past step 1000";
-  gcp::test::killNode("sim_node", "sim");
+  ASSERT_TRUE(killSimMidEpisode(watch)) << "sim_node was never seen in the middle of an episode";
   ASSERT_TRUE(gcp::test::waitStep(watch, 4000, 120)) << "no progress to step 4000 after sim_node was killed and respawned";
   gcp::test::killNode("planner_node", "planner");
   ASSERT_TRUE(gcp::test::waitStep(watch, 7000, 120)) << "no progress to step 7000 after planner_node was killed and respawned";
