@@ -263,6 +263,18 @@ TEST(Training, ExternalStepSourceGivesTheSameRunAndTransitions) {
   // train.csv: header and one row per 1000 steps
   const std::string tr = gcp::core::readFile(b / "train.csv");
   EXPECT_EQ(std::count(tr.begin(), tr.end(), '\n'), 2);
+  // resumed once complete (agent_node relaunched with resume auto): nothing runs, and the observer hears the run's end
+  Counter again;
+  opt.observer = &again;
+  opt.resume = true;
+  Trainer(TrainConfig::fromYaml(YAML::LoadFile((b / "config.yaml").string()))).run(b.string(), log, opt);
+  EXPECT_EQ(again.calls, 1);
+  EXPECT_EQ(again.last.step, 1500);
+  EXPECT_EQ(again.last.steps, 1500);
+  EXPECT_EQ(again.last.episodes, obs.last.episodes);
+  EXPECT_EQ(again.last.goal_switches, obs.last.goal_switches);
+  EXPECT_EQ(again.last.success_rate, obs.last.success_rate);
+  EXPECT_EQ(again.switches, 0);
   for (const auto& d : {a, b}) fs::remove_all(d);
 }
 

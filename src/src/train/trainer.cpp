@@ -58,6 +58,7 @@ bool Trainer::run(const std::string& out, std::ostream& log, const RunOptions& o
   progress.steps = config_.steps;
   if (progress.step >= config_.steps) {
     log << "[" << options.log_prefix << "] " << out << " is complete (" << config_.steps << " steps); nothing to resume" << std::endl;
+    if (options.observer != nullptr) options.observer->onStep(progress);  // a node reports the run's end, not zeros
     return true;
   }
   RunMeta meta(dir, options.command, config_.threads, r != nullptr);
