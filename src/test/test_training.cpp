@@ -336,8 +336,7 @@ TEST(Training, AStopWhoseSimulatorStopsTooEndsWhereTheRunCanResume) {
   lost_b.stop = &stop_b;
   log.str("");
   EXPECT_FALSE(run(b, lost_b, &stop_b, false));
-  EXPECT_NE(log.str().find("stopped at step 700/1500 (signal 2), the episode in progress dropped (its simulator stopped too)"),
-            std::string::npos)
+  EXPECT_NE(log.str().find("stopped at step 700/1500 (signal 2), the episode in progress dropped (no state)"), std::string::npos)
       << log.str();
   EXPECT_EQ(log.str().find("warning: no state"), std::string::npos);  // a stop, not a lost simulator to wait for
   EXPECT_NE(gcp::core::readFile(b / "meta.yaml").find("stopped: signal 2 at step 700"), std::string::npos);

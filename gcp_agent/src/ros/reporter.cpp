@@ -1,5 +1,6 @@
 #include "reporter.h"
 
+#include <iostream>
 #include <stdexcept>
 
 #include "msg_util.h"
@@ -100,7 +101,12 @@ void Reporter::publish(bool done) {
 int RosLogBuf::sync() {
   std::string s = str();
   while (!s.empty() && s.back() == '\n') s.pop_back();
-  if (!s.empty()) ROS_INFO("%s", s.c_str());
+  if (s.empty()) {
+  } else if (ros::ok()) {
+    ROS_INFO("%s", s.c_str());
+  } else {  // shut down (rosnode kill, roslaunch's stop): rosconsole no longer prints, and the last lines say the most
+    std::cout << s << std::endl;
+  }
   str("");
   return 0;
 }

@@ -43,7 +43,7 @@ class Reporter : public core::TrainObserver {
   std::uint64_t switches_ = 0;
 };
 
-/// Lines written to it go to rosout (the Trainer's progress lines).
+/// Lines written to it go to rosout (the Trainer's progress lines); once the node is shut down, to stdout.
 class RosLogBuf : public std::stringbuf {
   int sync() override;
 };

@@ -75,7 +75,8 @@ bool Trainer::run(const std::string& out, std::ostream& log, const RunOptions& o
   auto last_snapshot = std::chrono::steady_clock::now();
   const auto stopping = [&] { return options.stop != nullptr && options.stop->load() != 0; };
   // A stop asked for: resume.bin written where nothing is in progress (an episode end, or the episode in progress
-  // `dropped` because its simulator stopped too), and run() returns false. `why`: what the source said, if anything.
+  // `dropped` because no more states come: its simulator stopped too), and run() returns false. `why`: what the
+  // source said, if anything.
   auto stopAt = [&](long done, bool dropped, const std::string& why) {
     saveResume(out, progress, tally, logs);
     meta.finish("signal " + std::to_string(options.stop->load()) + " at step " + std::to_string(done));
@@ -100,8 +101,8 @@ bool Trainer::run(const std::string& out, std::ostream& log, const RunOptions& o
     driver.send(action);
     // the update sees only finished episodes, none of which this step can change
     if (step + 1 > config_.random_steps && buffer_->transitions() > 0) learn(logs.train, progress);
-    if (!receive(driver, options.observer, step, options.stop)) {  // the simulator was lost: this step again, in a new episode
-      if (stopping()) return stopAt(progress.step, true, "its simulator stopped too");  // as the run would go on: a new episode
+    if (const auto lost = receive(driver, options.observer, step, options.stop)) {  // this step again, in a new episode
+      if (stopping()) return stopAt(progress.step, true, *lost);                    // as the run would go on: a new episode
       in_episode = false;
       --step;
       continue;
@@ -272,15 +273,16 @@ void Trainer::finishEpisode(const EpisodeTally& tally, const EpisodeDriver& driv
   buffer_->add(writer.finish());
 }
 
-bool Trainer::receive(EpisodeDriver& driver, TrainObserver* observer, long step, const std::atomic<int>* stop) {
+std::optional<std::string> Trainer::receive(EpisodeDriver& driver, TrainObserver* observer, long step,
+                                            const std::atomic<int>* stop) {
   try {
     driver.receive(observer);
-    return true;
+    return std::nullopt;
   } catch (const SourceLost& e) {
     if (log_ != nullptr && (stop == nullptr || stop->load() == 0))  // stopping: the run stops there instead, and says so
       *log_ << "[" << log_prefix_ << "] warning: " << e.what() << " at step " << step
             << "; the episode in progress is dropped and a new one started when the simulator answers" << std::endl;
-    return false;
+    return e.what();
   }
 }
 

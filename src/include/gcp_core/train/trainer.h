@@ -125,8 +125,8 @@ class Trainer {
                      TrainProgress& progress);
   /// A training episode's start; where the planner refuses its start and goal, noted, and another is drawn.
   void startEpisode(EpisodeTally& tally, EpisodeDriver& driver, EpisodeWriter& writer, TrainCsv& csv);
-  /// The driver's receive(); false where the source lost its simulator (logged unless a stop is asked for: `stop`).
-  bool receive(EpisodeDriver& driver, TrainObserver* observer, long step, const std::atomic<int>* stop);
+  /// The driver's receive(); where the source lost its simulator, what it said (logged unless a stop is asked for: `stop`).
+  std::optional<std::string> receive(EpisodeDriver& driver, TrainObserver* observer, long step, const std::atomic<int>* stop);
   /// Log the first planner refusal of each kind (episode start, acting, HER's bg') with its query.
   void noteRefusal(const std::string& kind, const std::string& message);
   struct Logs;
