@@ -1,0 +1,13 @@
+git: 5cee8ec
+build:
+  type: Release
+  flags: " -O3 -DNDEBUG -march=native -Wall -Wextra -Werror -Wno-deprecated-copy -Wno-class-memaccess -Wno-maybe-uninitialized"
+cpu: AMD EPYC
+threads: 1
+sessions:
+  - command: /work/main/runs/reproduction/.bin/gcp_train --env dubins_hallway --agent gcp2_no_bg_her --seed 3 --steps 200000 --threads 1 --out runs/reproduction/dubins_hallway/gcp2_no_bg_her_s3 --force
+    start: 2026-12-22T01:35:13Z
+    end: ""
+  - command: /work/main/runs/reproduction/.bin/gcp_train --resume runs/reproduction/dubins_hallway/gcp2_no_bg_her_s3
+    start: 2026-12-22T02:07:35Z
+    end: 2026-12-22T02:16:25Z
