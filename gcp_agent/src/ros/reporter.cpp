@@ -101,12 +101,9 @@ void Reporter::publish(bool done) {
 int RosLogBuf::sync() {
   std::string s = str();
   while (!s.empty() && s.back() == '\n') s.pop_back();
-  if (s.empty()) {
-  } else if (ros::ok()) {
-    ROS_INFO("%s", s.c_str());
-  } else {  // shut down (rosnode kill, roslaunch's stop): rosconsole no longer prints, and the last lines say the most
-    std::cout << s << std::endl;
-  }
+  const bool up = ros::ok();  // shut down (rosnode kill): rosconsole prints no more
+  if (!s.empty() && up) ROS_INFO("%s", s.c_str());
+  if (!s.empty() && !up) std::cout << s << std::endl;
   str("");
   return 0;
 }
