@@ -40,6 +40,7 @@
 #include <atomic>
 #include <csignal>
 #include <filesystem>
+#include <memory>
 
 #include "gcp_core/env/registry.h"
 #include "gcp_core/train/evaluator.h"
@@ -218,7 +219,11 @@ void execute(ros::NodeHandle& nh, ros::NodeHandle& pnh, const std::string& plann
   Reporter reporter(nh, sim, rules.goalRadius());
   connect(planner, sim, reporter, listeners);
   core::Rng rng = core::RunRngs::eval(loaded.config.seed, loaded.step, deterministic);
-  std::vector<core::EpisodeOutcome> outcomes;
+  std::unique_ptr<core::ResultsCsv> results;  // what gcp_eval --out writes for the same run, cases and seed, row by row
+  if (!out.empty()) {
+    std::filesystem::create_directories(out);
+    results = std::make_unique<core::ResultsCsv>(out + "/results.csv", cases, episodes);
+  }
   int ok = 0, total = 0;
   for (std::size_t ci = 0; ci < cases.size() && ros::ok(); ++ci)
     for (int k = 0; k < episodes && ros::ok(); ++k) {
@@ -228,13 +233,9 @@ void execute(ros::NodeHandle& nh, ros::NodeHandle& pnh, const std::string& plann
       ++total;
       ok += o.success;
       ROS_INFO("agent_node: case %zu episode %d: %s in %d steps, %d goal switches", ci, k, o.success ? "reached" : "missed", o.steps, o.switches);
-      outcomes.push_back(o);
+      if (results) results->add(o);
     }
-  if (!out.empty() && ros::ok()) {  // what gcp_eval --out writes for the same run, cases and seed
-    std::filesystem::create_directories(out);
-    core::writeResults(out + "/results.csv", cases, episodes, outcomes);
-    ROS_INFO("agent_node: results: %s/results.csv", out.c_str());
-  }
+  if (results) ROS_INFO("agent_node: results: %s/results.csv (%ld episodes)", out.c_str(), results->rows());
   core::TrainProgress& p = reporter.progress();
   p.step = loaded.step;
   p.last_update.alpha = loaded.policy->sac().alpha();

@@ -26,34 +26,48 @@ std::string vec(const Eigen::Ref<const core::Vector>& v) {
 constexpr std::size_t kCaseLines = 100;
 
 /// trajectories.csv (every step: observation, conditioning goals, action, min Q) and one line per case on stdout
-/// (the first kCaseLines).
-void writeTrajectories(const std::filesystem::path& path, const core::Env& env, const std::vector<core::EvalCase>& cases, int per_case,
-                       const std::vector<core::EpisodeOutcome>& outcomes) {
-  std::ofstream traj(path);
-  traj << "case,episode,step,obs,bg,fg,action,q\n";
-  const int od = env.obsDim(), gd = env.goalDim(), ad = env.actionDim();
-  for (std::size_t i = 0; i < outcomes.size(); ++i) {
-    const auto& o = outcomes[i];
-    const std::size_t ci = i / per_case;
-    const int ep = static_cast<int>(i % per_case);
+/// (the first kCaseLines), episode by episode as they end: an evaluation stopped part way keeps every episode it ran,
+/// and no episode's steps are held once written.
+class EpisodeWriter {
+ public:
+  EpisodeWriter(const std::filesystem::path& path, const core::Env& env, const std::vector<core::EvalCase>& cases, int per_case)
+      : traj_(path), cases_(cases), per_case_(per_case), od_(env.obsDim()), gd_(env.goalDim()), ad_(env.actionDim()) {
+    if (!traj_) throw core::UsageError("cannot write " + path.string());
+    traj_ << "case,episode,step,obs,bg,fg,action,q\n";
+  }
+
+  void add(const core::EpisodeOutcome& o) {
+    const std::size_t ci = static_cast<std::size_t>(episodes_ / per_case_);
+    const int ep = static_cast<int>(episodes_ % per_case_);
+    ++episodes_;
     for (Eigen::Index k = 0; k < o.trajectory.cols(); ++k) {
       const auto c = o.trajectory.col(k);
-      traj << ci << "," << ep << "," << k << "," << vec(c.head(od)) << "," << vec(c.segment(od, gd)) << "," << vec(c.segment(od + gd, gd))
-           << "," << vec(c.segment(od + 2 * gd, ad)) << "," << c[od + 2 * gd + ad] << "\n";
+      traj_ << ci << "," << ep << "," << k << "," << vec(c.head(od_)) << "," << vec(c.segment(od_, gd_)) << ","
+            << vec(c.segment(od_ + gd_, gd_)) << "," << vec(c.segment(od_ + 2 * gd_, ad_)) << "," << c[od_ + 2 * gd_ + ad_]
+            << "\n";
     }
-    if (ci == kCaseLines && ep + 1 == per_case)
-      std::cout << "... " << cases.size() - kCaseLines << " more cases: every episode is in results.csv\n";
-    if (ci >= kCaseLines) continue;
-    if (per_case == 1)
-      std::cout << "case " << ci << ": goal (" << vec(cases[ci].goal) << ") " << (o.success ? "reached" : "missed") << " in " << o.steps
-                << " steps, return " << o.ret << "\n";
-    else if (ep + 1 == per_case) {  // one line per case: how many of its episodes reached the goal
-      int reached = 0;
-      for (int k = 0; k < per_case; ++k) reached += outcomes[i - k].success ? 1 : 0;
-      std::cout << "case " << ci << ": goal (" << vec(cases[ci].goal) << ") reached in " << reached << " of " << per_case << " episodes\n";
-    }
+    traj_.flush();
+    reached_ += o.success ? 1 : 0;
+    if (ep + 1 < per_case_) return;
+    const int reached = reached_;
+    reached_ = 0;
+    if (ci == kCaseLines) std::cout << "... " << cases_.size() - kCaseLines << " more cases: every episode is in results.csv\n";
+    if (ci >= kCaseLines) return;
+    if (per_case_ == 1)
+      std::cout << "case " << ci << ": goal (" << vec(cases_[ci].goal) << ") " << (o.success ? "reached" : "missed") << " in "
+                << o.steps << " steps, return " << o.ret << "\n";
+    else
+      std::cout << "case " << ci << ": goal (" << vec(cases_[ci].goal) << ") reached in " << reached << " of " << per_case_
+                << " episodes\n";
   }
-}
+
+ private:
+  std::ofstream traj_;
+  const std::vector<core::EvalCase>& cases_;
+  int per_case_, od_, gd_, ad_;
+  long episodes_ = 0;
+  int reached_ = 0;  // of the case at hand
+};
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -91,15 +105,19 @@ int main(int argc, char** argv) {
                                              .string());
     core::makeFolder(out.string(), "output folder");
 
-    std::vector<core::EpisodeOutcome> outcomes;
     // the stream of the run's own evaluation at this step: on the run's evaluation set, the same figures as eval.csv
     core::Rng rng = core::RunRngs::eval(cfg.seed, step, deterministic);
     // long case files: a progress line every 10 s on stderr (stdout ends with success_rate)
     core::ProgressLine line(std::cerr, "gcp_eval", 10.0, static_cast<long>(cases.size()) * per_case, 0, "episode");
-    const core::EvalSummary s = core::evaluate(env, *loaded.policy, cases, per_case, rng, deterministic, &outcomes, true,
-                                               [&](long done, double success) { line.tick(done, success); });
-    core::writeResults((out / "results.csv").string(), cases, per_case, outcomes);
-    writeTrajectories(out / "trajectories.csv", env, cases, per_case, outcomes);
+    core::ResultsCsv results((out / "results.csv").string(), cases, per_case);
+    EpisodeWriter episodes(out / "trajectories.csv", env, cases, per_case);
+    const core::EvalSummary s = core::evaluate(
+        env, *loaded.policy, cases, per_case, rng, deterministic, nullptr, true,
+        [&](long done, double success) { line.tick(done, success); },
+        [&](const core::EpisodeOutcome& o) {
+          results.add(o);
+          episodes.add(o);
+        });
     std::cout << "checkpoint: " << ckpt << " (step " << step << ")\n";
     std::cout << "policy: " << (deterministic ? "deterministic (tanh of the mean)" : "stochastic (sampled actions)") << ", " << per_case
               << " episode" << (per_case == 1 ? "" : "s") << " per case\n";

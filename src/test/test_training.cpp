@@ -183,6 +183,37 @@ TEST(Evaluation, ValueCheckReturnEndsAtTheStartsFinalGoal) {
   }
 }
 
+// results.csv row by row: each episode is on disk once evaluate() has handed it on (an evaluation stopped part way
+// keeps what it ran), and the rows are writeResults' bytes for the same outcomes.
+TEST(Evaluation, ResultsCsvHoldsEachEpisodeAsItEnds) {
+  Trainer t(tiny("gcp2", 2));
+  Env& env = t.evalEnv();
+  const fs::path d = tmpdir("results_csv");
+  fs::create_directories(d);
+  const std::vector<EvalCase> cases = env.evalCases();
+  std::vector<EpisodeOutcome> kept;
+  std::vector<long> lines_seen;  // results.csv's lines as each episode is handed on
+  {
+    ResultsCsv res((d / "results.csv").string(), cases, 2);
+    Rng rng(5);
+    const EvalSummary s = evaluate(env, t.policy(), cases, 2, rng, false, &kept, false, nullptr, [&](const EpisodeOutcome& o) {
+      res.add(o);
+      const std::string text = readFile((d / "results.csv").string());
+      lines_seen.push_back(std::count(text.begin(), text.end(), '\n'));
+    });
+    EXPECT_EQ(s.episodes, static_cast<int>(2 * cases.size()));
+    EXPECT_EQ(res.rows(), s.episodes);
+    EXPECT_THROW(res.add(kept.front()), std::logic_error);  // one more than the cases hold
+  }
+  ASSERT_EQ(lines_seen.size(), 2 * cases.size());
+  for (std::size_t i = 0; i < lines_seen.size(); ++i)
+    EXPECT_EQ(lines_seen[i], static_cast<long>(i) + 2) << "episode " << i;  // header + i+1
+  writeResults((d / "whole.csv").string(), cases, 2, kept);
+  EXPECT_EQ(readFile((d / "results.csv").string()), readFile((d / "whole.csv").string()));
+  EXPECT_THROW(ResultsCsv((d / "no_such_folder" / "r.csv").string(), cases, 2), UsageError);
+  fs::remove_all(d);
+}
+
 namespace {
 /// A simulator apart from the trainer: its own Env, drawing with a copy of the trainer's stream that it hands back
 /// (as sim_node does), stepped only when the trainer collects the result (as sim_node is, while the trainer updates).

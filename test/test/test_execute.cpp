@@ -46,7 +46,7 @@ TEST(Execute, WritesTheResultsCsvGcpEvalWritesForTheSameRunAndCases) {
   const std::string ref = ros_out + "_gcp_eval";
   const std::string cmd = std::string(GCP_EVAL) + " --run " + run + " --deterministic --out " + ref + " > /dev/null 2>&1";
   ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
-  for (int i = 0; i < 50 && gcp::core::readFile(ros_out + "/results.csv").empty(); ++i) ros::WallDuration(0.1).sleep();  // written after the status
+  // agent_node writes each episode's row as it ends, all of them before its final status
   const std::string ros = gcp::core::readFile(ros_out + "/results.csv"), eval = gcp::core::readFile(ref + "/results.csv");
   EXPECT_EQ(std::count(eval.begin(), eval.end(), '\n'), 6) << eval;  // header + the five Dubins cases, once each
   // real time: each step had its action before the next tick, so success, steps and switches are lock-step's

@@ -4,6 +4,7 @@
 #include <fstream>
 #include <limits>
 #include <sstream>
+#include <stdexcept>
 
 #include "gcp_core/agent/xgc.h"
 #include "gcp_core/train/episode_driver.h"
@@ -88,8 +89,9 @@ EpisodeOutcome runEpisode(Env& env, Policy& policy, const EvalCase& c, Rng& rng,
   return runEpisode(local, env, policy, c, rng, deterministic, record);
 }
 
-EvalSummary evaluate(Env& env, Policy& policy, const std::vector<EvalCase>& cases, int episodes_per_case, Rng& rng, bool deterministic,
-                     std::vector<EpisodeOutcome>* outcomes, bool record, const std::function<void(long, double)>& progress) {
+EvalSummary evaluate(Env& env, Policy& policy, const std::vector<EvalCase>& cases, int episodes_per_case, Rng& rng,
+                     bool deterministic, std::vector<EpisodeOutcome>* outcomes, bool record,
+                     const std::function<void(long, double)>& progress, const std::function<void(const EpisodeOutcome&)>& each) {
   EvalSummary s;
   s.episodes_per_case = episodes_per_case;
   double ttg = 0;
@@ -105,6 +107,7 @@ EvalSummary evaluate(Env& env, Policy& policy, const std::vector<EvalCase>& case
         ++ok;
         ttg += o.time_to_goal;
       }
+      if (each) each(o);
       if (outcomes != nullptr) outcomes->push_back(std::move(o));
       if (progress) progress(s.episodes, static_cast<double>(ok) / s.episodes);
     }
@@ -116,22 +119,32 @@ EvalSummary evaluate(Env& env, Policy& policy, const std::vector<EvalCase>& case
   return s;
 }
 
-void writeResults(const std::string& path, const std::vector<EvalCase>& cases, int episodes_per_case,
-                  const std::vector<EpisodeOutcome>& outcomes) {
-  std::ofstream res(path);
-  if (!res) throw UsageError("cannot write " + path);
+ResultsCsv::ResultsCsv(const std::string& path, const std::vector<EvalCase>& cases, int episodes_per_case)
+    : out_(path), cases_(cases), per_case_(episodes_per_case) {
+  if (!out_) throw UsageError("cannot write " + path);
+  if (per_case_ < 1) throw UsageError("results.csv needs at least one episode per case");
+  out_ << "case,episode,start,goal,success,steps,time_to_goal,return,goal_switches" << std::endl;
+}
+
+void ResultsCsv::add(const EpisodeOutcome& o) {
   auto vec = [](const Vector& v) {
     std::ostringstream s;
     for (Eigen::Index i = 0; i < v.size(); ++i) s << (i ? " " : "") << v[i];
     return s.str();
   };
-  res << "case,episode,start,goal,success,steps,time_to_goal,return,goal_switches\n";
-  for (std::size_t i = 0; i < outcomes.size(); ++i) {
-    const auto& o = outcomes[i];
-    const std::size_t ci = i / static_cast<std::size_t>(episodes_per_case);
-    res << ci << "," << i % static_cast<std::size_t>(episodes_per_case) << "," << vec(cases[ci].start) << "," << vec(cases[ci].goal) << ","
-        << (o.success ? 1 : 0) << "," << o.steps << "," << o.time_to_goal << "," << o.ret << "," << o.switches << "\n";
-  }
+  const std::size_t ci = static_cast<std::size_t>(rows_ / per_case_);
+  if (ci >= cases_.size())
+    throw std::logic_error("ResultsCsv: more episodes than the cases' " + std::to_string(cases_.size() * per_case_));
+  out_ << ci << "," << rows_ % per_case_ << "," << vec(cases_[ci].start) << "," << vec(cases_[ci].goal) << ","
+       << (o.success ? 1 : 0) << "," << o.steps << "," << o.time_to_goal << "," << o.ret << "," << o.switches
+       << std::endl;  // flushed: kept on a crash
+  ++rows_;
+}
+
+void writeResults(const std::string& path, const std::vector<EvalCase>& cases, int episodes_per_case,
+                  const std::vector<EpisodeOutcome>& outcomes) {
+  ResultsCsv res(path, cases, episodes_per_case);
+  for (const auto& o : outcomes) res.add(o);
 }
 
 std::vector<EvalCase> readCases(const std::string& path, const Env& env) {

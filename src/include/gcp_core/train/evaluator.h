@@ -1,4 +1,5 @@
 #pragma once
+#include <fstream>
 #include <functional>
 #include <istream>
 #include <limits>
@@ -44,14 +45,33 @@ EpisodeOutcome runEpisode(StepSource& source, const Env& rules, Policy& policy, 
 EpisodeOutcome runEpisode(Env& env, Policy& policy, const EvalCase& c, Rng& rng, bool deterministic, bool record);
 /// Success rate, mean time to goal (successful episodes; NaN if none) and mean return over cases, each case
 /// run `episodes_per_case` times.
-/// `progress`, when given, hears after each episode how many are done and what share of them succeeded.
-EvalSummary evaluate(Env& env, Policy& policy, const std::vector<EvalCase>& cases, int episodes_per_case, Rng& rng, bool deterministic,
-                     std::vector<EpisodeOutcome>* outcomes = nullptr, bool record = false,
-                     const std::function<void(long done, double success)>& progress = nullptr);
+/// `progress`, when given, hears after each episode how many are done and what share of them succeeded; `each`, when
+/// given, gets each episode's outcome as it ends (case by case), so a caller can write it out and keep nothing.
+EvalSummary evaluate(Env& env, Policy& policy, const std::vector<EvalCase>& cases, int episodes_per_case, Rng& rng,
+                     bool deterministic, std::vector<EpisodeOutcome>* outcomes = nullptr, bool record = false,
+                     const std::function<void(long done, double success)>& progress = nullptr,
+                     const std::function<void(const EpisodeOutcome&)>& each = nullptr);
 
 /// results.csv of an evaluation: one row per episode (case, episode, start, goal, success, steps, time_to_goal,
-/// return, goal_switches), `outcomes` ordered case by case as evaluate() returns them. gcp_eval and agent_node's
-/// execute mode both write it, so the two agree byte for byte on the same run, cases and seed.
+/// return, goal_switches), written and flushed as each episode ends, so an evaluation stopped part way keeps every
+/// episode it finished. gcp_eval and agent_node's execute mode both write it, so the two agree byte for byte on the
+/// same run, cases and seed.
+class ResultsCsv {
+ public:
+  /// Creates (truncates) `path` with its header; throws UsageError when it cannot.
+  ResultsCsv(const std::string& path, const std::vector<EvalCase>& cases, int episodes_per_case);
+  /// The next episode's row, in evaluate()'s order (case by case, each case's episodes in turn).
+  void add(const EpisodeOutcome& o);
+  long rows() const { return rows_; }
+
+ private:
+  std::ofstream out_;
+  const std::vector<EvalCase>& cases_;
+  int per_case_;
+  long rows_ = 0;
+};
+
+/// The whole of results.csv at once, `outcomes` ordered case by case as evaluate() returns them.
 void writeResults(const std::string& path, const std::vector<EvalCase>& cases, int episodes_per_case,
                   const std::vector<EpisodeOutcome>& outcomes);
 
