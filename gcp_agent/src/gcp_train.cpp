@@ -62,11 +62,15 @@ std::string commandLine(int argc, char** argv) {
 int resume(const gcp::agent::Args& args, const std::string& command) {
   using namespace gcp;
   for (const auto& f : args.given())
-    if (f != "resume" && f != "overlap-her" && f != "keep-checkpoints" && f != "snapshot-seconds")
+    if (f != "resume" && f != "overlap-her" && f != "keep-checkpoints" && f != "snapshot-seconds" && f != "print-config")
       throw core::UsageError("--resume continues a run as its config.yaml says; drop --" + f);
   const std::string dir = args.get("resume");
   if (!std::ifstream(dir + "/config.yaml")) throw core::UsageError(dir + " has no config.yaml; is it a gcp_train run folder?");
   const auto cfg = core::TrainConfig::fromYaml(core::loadYamlFile(dir + "/config.yaml"));
+  if (args.on("print-config")) {  // the settings the run resumes with, every key (a run older than a key: its value then)
+    std::cout << cfg.toYaml() << "\n";
+    return 0;
+  }
   const auto overlap = core::overlapFromName(args.get("overlap-her", "auto"), "--overlap-her");
   const double snapshot = snapshotSeconds(args);
   core::Trainer trainer(cfg);
@@ -127,11 +131,14 @@ gcp::agent::Args parseArgs(int argc, char** argv) {
        "for a planner in another process)"}};
   std::map<std::string, std::string> switches{{"force", "replace the run already in --out (without it such a folder is refused)"},
                                               {"transitions", "also write transitions.csv, every stored step (default false)"},
-                                              {"keep-checkpoints", "also keep each evaluation's checkpoint as "
-                                                                   "checkpoints/STEP.bin (probes along the curve; "
-                                                                   "with --resume too)"},
-                                              {"print-config", "print the config.yaml this command would write, and exit: nothing is "
-                                                               "trained (scripts/experiment and scripts/sweep compare it with a run's)"}};
+                                              {"keep-checkpoints",
+                                               "also keep each evaluation's checkpoint as "
+                                               "checkpoints/STEP.bin (probes along the curve; "
+                                               "with --resume too)"},
+                                              {"print-config",
+                                               "print the config.yaml this command would write, and exit: nothing is "
+                                               "trained (scripts/experiment and scripts/sweep compare it with a run's); "
+                                               "with --resume, the settings that run resumes with"}};
   for (const auto& p : core::trainParams()) {
     const YAML::Node initial = p.write(core::TrainConfig{});
     const bool boolean = initial.IsScalar() && (initial.Scalar() == "true" || initial.Scalar() == "false");
