@@ -134,6 +134,13 @@ TEST(TrainConfig, ReplaySamplingAndGoalOffsetsRoundTripAndOldRunFoldersKeepWhatT
   YAML::Node before = dubins.toYaml();
   before.remove("redraw_behind_starts");
   EXPECT_FALSE(TrainConfig::fromYaml(before).redraw_behind_starts);
+  // a key that every config.yaml has had is not filled in: a hand-edited run folder is refused, naming the key
+  YAML::Node edited = dubins.toYaml();
+  edited["sac"].remove("gamma");
+  EXPECT_NE(messageOf([&] { TrainConfig::fromYaml(edited); }).find("config.yaml has no sac.gamma"), std::string::npos);
+  edited = dubins.toYaml();
+  edited.remove("seed");
+  EXPECT_NE(messageOf([&] { TrainConfig::fromYaml(edited); }).find("config.yaml has no seed"), std::string::npos);
   EXPECT_EQ(TrainConfig::resolve("dubins_hallway", "gcp2", YAML::Load("{absorbing_weight: 4}")).her.absorbing_weight, 4);
   EXPECT_NE(messageOf([] {
               TrainConfig::resolve("dubins_hallway", "gcp2",

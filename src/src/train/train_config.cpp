@@ -345,6 +345,13 @@ TrainConfig TrainConfig::fromYaml(const YAML::Node& node) {
   if (!copy["redraw_behind_starts"]) copy["redraw_behind_starts"] = false;
   if (!copy["her"]["sampling"]) copy["her"]["sampling"] = "transitions";
   if (!copy["her"]["clip_all"]) copy["her"]["clip_all"] = false;
+  // every other key: toYaml writes each, so one missing is a hand edit, which the struct's default must not fill
+  // silently (a run's sac.gamma is its environment's, not TrainConfig's)
+  for (const auto& p : trainParams())
+    if (!at(copy, p.key))
+      throw UsageError("config.yaml has no " + p.key +
+                       ": a run folder's config.yaml holds every setting (gcp_train --print-config "
+                       "lists them); put it back, or train the run again");
   TrainConfig c = parse(copy);
   c.env_config = env_config;
   return c;
