@@ -41,10 +41,12 @@ struct SimClient {
     a.values = std::move(values);
     pub.publish(a);
   }
-  /// Wait for sim_node to subscribe to the actions (up to 5 s).
+  /// Wait until both links are up (up to 5 s): sim_node subscribed to the actions, and this client's state
+  /// subscription connected to sim_node's publisher (a state sent before that, as a reset's is, would be lost).
   bool connected() {
-    for (int i = 0; i < 100 && pub.getNumSubscribers() == 0; ++i) ros::WallDuration(0.05).sleep();
-    return pub.getNumSubscribers() > 0;
+    for (int i = 0; i < 100 && (pub.getNumSubscribers() == 0 || sub.getNumPublishers() == 0); ++i)
+      ros::WallDuration(0.05).sleep();
+    return pub.getNumSubscribers() > 0 && sub.getNumPublishers() > 0;
   }
 };
 
