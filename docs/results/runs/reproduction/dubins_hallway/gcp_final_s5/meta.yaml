@@ -1,0 +1,10 @@
+git: 94af823
+build:
+  type: Release
+  flags: " -O3 -DNDEBUG -march=native -Wall -Wextra -Werror -Wno-deprecated-copy -Wno-class-memaccess -Wno-maybe-uninitialized"
+cpu: AMD EPYC
+threads: 1
+sessions:
+  - command: /work/main/runs/reproduction/.bin/gcp_train --env dubins_hallway --agent gcp_final --seed 5 --steps 200000 --threads 1 --out runs/reproduction/dubins_hallway/gcp_final_s5 --force
+    start: 2026-12-22T07:18:14Z
+    end: 2026-12-22T07:54:36Z
