@@ -336,22 +336,24 @@ TrainConfig TrainConfig::fromYaml(const YAML::Node& node) {
   const YAML::Node env_config = copy["env_config"];
   if (!env_config) throw UsageError("config.yaml has no env_config section");
   copy.remove("env_config");
-  // run folders written before these keys existed used what they now select explicitly
-  if (!copy["goal_deltas"]) copy["goal_deltas"] = true;
-  if (!copy["absorbing_terminal"]) copy["absorbing_terminal"] = false;
-  if (!copy["absorbing_once"]) copy["absorbing_once"] = false;
-  if (!copy["n_step"]) copy["n_step"] = 1;
-  if (!copy["absorbing_weight"]) copy["absorbing_weight"] = 1;
-  if (!copy["redraw_behind_starts"]) copy["redraw_behind_starts"] = false;
-  if (!copy["her"]["sampling"]) copy["her"]["sampling"] = "transitions";
-  if (!copy["her"]["clip_all"]) copy["her"]["clip_all"] = false;
-  // every other key: toYaml writes each, so one missing is a hand edit, which the struct's default must not fill
-  // silently (a run's sac.gamma is its environment's, not TrainConfig's)
-  for (const auto& p : trainParams())
-    if (!at(copy, p.key))
+  // Run folders written before these keys existed used what they now select explicitly; any other key missing is a
+  // hand edit (toYaml writes each), which the struct's default must not fill silently (a run's sac.gamma is its
+  // environment's, not TrainConfig's). scripts/same_config's ADDED is this table; test_sweep holds them together.
+  static const std::map<std::string, YAML::Node> legacy = {
+      {"goal_deltas", YAML::Node(true)},           {"absorbing_terminal", YAML::Node(false)},
+      {"absorbing_once", YAML::Node(false)},       {"n_step", YAML::Node(1)},
+      {"absorbing_weight", YAML::Node(1)},         {"redraw_behind_starts", YAML::Node(false)},
+      {"her.sampling", YAML::Node("transitions")}, {"her.clip_all", YAML::Node(false)},
+      {"her.clip_final", YAML::Node(false)},       {"sac.target_entropy_per_dim", YAML::Node(-1)}};
+  for (const auto& p : trainParams()) {
+    if (at(copy, p.key)) continue;
+    const auto old = legacy.find(p.key);
+    if (old == legacy.end())
       throw UsageError("config.yaml has no " + p.key +
                        ": a run folder's config.yaml holds every setting (gcp_train --print-config "
                        "lists them); put it back, or train the run again");
+    setAt(copy, p.key, YAML::Clone(old->second));
+  }
   TrainConfig c = parse(copy);
   c.env_config = env_config;
   return c;
