@@ -8,7 +8,9 @@
 # GC-Humanoid-Walk gets this machine's budget (the last cell); its paper-size grid is humanoid_paper.yaml.
 runs: runs/reproduction
 # The cells run in this order, each agent's seeds in turn: every agent of an environment gets its first five seeds
-# before the four agents that get ten have their other five, so a sweep stopped part-way leaves whole tables.
+# before the four agents that get ten have their other five, so a sweep stopped part-way leaves whole tables. One
+# exception: two SnakeMaze5 seeds of GCP-2 and SAC+HER come straight after Dubins, so that every claim of the paper
+# has a first measurement (SAC+HER failing on long horizons is SnakeMaze5's alone) before Cartpole's 70 runs.
 cells:
   - env: dubins_hallway
     agents: [gcp2, sac_her_seq, gcp_final, sac_her, gcp3, gcp4, gcp2_no_bg_her, gcp2_no_fg_her, gcp_final_no_bg_her,
@@ -19,6 +21,10 @@ cells:
     agents: [gcp2, sac_her_seq, gcp_final, sac_her]
     seeds: 5-9
     steps: 200000
+  - env: snake_maze5
+    agents: [gcp2, sac_her]
+    seeds: 0-1
+    steps: 150000
   - env: gc_cartpole
     agents: [gcp2, sac_her_seq, gcp_final, sac_her, gcp3, gcp4, gcp2_no_bg_her, gcp2_no_fg_her, gcp_final_no_bg_her,
              gcp_final_no_fg_her]
@@ -29,7 +35,11 @@ cells:
     seeds: 5-9
     steps: 200000
   - env: snake_maze5
-    agents: [gcp2, gcp3, gcp4, gcp_final, sac_her, sac_her_seq, gcp2_no_bg_her, gcp2_no_fg_her, gcp_final_no_bg_her,
+    agents: [gcp2, sac_her]
+    seeds: 2-4
+    steps: 150000
+  - env: snake_maze5
+    agents: [gcp3, gcp4, gcp_final, sac_her_seq, gcp2_no_bg_her, gcp2_no_fg_her, gcp_final_no_bg_her,
              gcp_final_no_fg_her]
     seeds: 0-4
     steps: 150000
