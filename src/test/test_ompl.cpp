@@ -37,6 +37,11 @@ struct MapEnv {
   double radius = env->goalRadius();
 };
 
+/// LazyPRMstar's time limit in the tests: the snake maze's narrow corridors make it the slowest planner to find a
+/// first path, and it missed the YAML's 0.5 s (and 0.2 s) now and then with two training runs on the same two cores.
+/// The tests check the paths it finds, not its speed.
+constexpr double kLazyLimit = 1.0;
+
 /// Wall-free, spacing-keeping plan ending at the goal; the first goal may be one goal radius further (a resampled
 /// goal already reached is dropped).
 void expectValid(const GridMap& map, const Vector& from, const Vector& goal, const PlanResult& p, double spacing, double radius) {
@@ -103,9 +108,11 @@ TEST(OmplPlanner, RRTConnectAnswersRandomQueriesOnBothMaps) {
 TEST(OmplPlanner, SelectsThePlannerByName) {
   const MapEnv m("snake_maze5");
   EXPECT_GE(planRandom(m, m.planner("PRMstar"), 20, 11, "PRMstar on snake_maze5"), 19);
-  // every offered planner, and the starred spellings, plan wall-free paths (the optimising ones use the full limit)
+  // every offered planner, and the starred spellings, plan wall-free paths (the optimising ones use the full limit);
+  // LazyPRMstar, the slowest here to find a first path, gets more time (kLazyLimit)
   for (const std::string algorithm : {"RRT", "RRT*", "BIT*", "PRM", "PRM*", "LazyPRMstar"}) {
-    EXPECT_GE(planRandom(m, m.planner(algorithm, 0.2), 3, 13, algorithm + " on snake_maze5"), 3) << algorithm;
+    const double limit = algorithm == "LazyPRMstar" ? kLazyLimit : 0.2;
+    EXPECT_GE(planRandom(m, m.planner(algorithm, limit), 3, 13, algorithm + " on snake_maze5"), 3) << algorithm;
   }
 }
 
@@ -113,12 +120,12 @@ TEST(OmplPlanner, TheEvaluationRouteIsShorterThanTheCorridorCentres) {
   const MapEnv m("snake_maze5");
   const Vector from = p2(1.5f, 1.5f), goal = p2(5.5f, 9.5f);
   for (const std::string algorithm : {"RRTConnect", "LazyPRMstar"}) {
-    const OmplPlanner planner = m.planner(algorithm);
+    const OmplPlanner planner = m.planner(algorithm, algorithm == "LazyPRMstar" ? kLazyLimit : -1);
     constexpr int kRuns = 20;
     double total = 0, longest = 0;
     for (int run = 0; run < kRuns; ++run) {
       const PlanResult p = planner.plan(from, goal);
-      expectValid(m.map, from, goal, p, m.spacing, m.radius);
+      ASSERT_NO_FATAL_FAILURE(expectValid(m.map, from, goal, p, m.spacing, m.radius)) << algorithm;  // no plan: no length
       double length = (p.goals.col(0) - from).norm();
       for (Eigen::Index k = 1; k < p.goals.cols(); ++k) length += (p.goals.col(k) - p.goals.col(k - 1)).norm();
       total += length;
