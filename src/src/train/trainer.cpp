@@ -45,6 +45,140 @@ struct Trainer::Logs {
   TransitionsCsv transitions;
 };
 
+/// One session of a run (one call of run(), one entry of meta.yaml's sessions): the loop of Algorithm 1 over the
+/// steps left, with the folder's files and counters that run() opened.
+class Trainer::Session {
+ public:
+  Session(Trainer& t, const std::string& out, std::ostream& log, const RunOptions& options, TrainProgress& progress,
+          EpisodeTally& tally, Logs& logs, bool resumed)
+      : t_(t),
+        out_(out),
+        log_(log),
+        options_(options),
+        progress_(progress),
+        tally_(tally),
+        logs_(logs),
+        resumed_(resumed),
+        meta_(fs::path(out), options.command, t.config_.threads, resumed),
+        line_(log, options.log_prefix, t.config_.progress_seconds, t.config_.steps, progress.step),
+        local_(*t.env_),  // env_ holds the rules (goal reached, failure) whichever simulator steps
+        driver_(options.source != nullptr ? *options.source : local_, *t.env_, t.policy_->planner(), t.policy_->spec()),
+        writer_(t.config_.her.absorbing_once) {}
+
+  /// The steps left, to the end (true) or to the stop asked for (false: resume.bin written).
+  bool train() {
+    if (!resumed_) evaluateAt(0);
+    const long steps = t_.config_.steps;
+    for (long step = progress_.step; step < steps; ++step) {
+      if (!std::exchange(in_episode_, true)) {
+        if (const auto lost = beginEpisode()) return stopAt(progress_.step, false, *lost);
+      }
+      if (const auto lost = takeStep(step)) {                        // this step again, in a new episode
+        if (stopping()) return stopAt(progress_.step, true, *lost);  // as the run would go on: a new episode
+        in_episode_ = false;
+        --step;
+        continue;
+      }
+      const long done = step + 1;
+      count(done);
+      if (!in_episode_ && stopping() && done < steps) return stopAt(done, false, "");  // nothing in progress to keep
+      if (!in_episode_) snapshotIfDue();
+      if (options_.observer != nullptr) options_.observer->onStep(progress_);
+      line_.tick(done, progress_.success_rate);
+    }
+    if (steps % t_.config_.eval_every != 0) evaluateAt(steps);
+    t_.saveResume(out_, progress_, tally_, logs_);  // a resume of a finished run has nothing left to do
+    meta_.finish();
+    return true;
+  }
+
+ private:
+  /// A new training episode; where the source gave up waiting for its simulator, what it said.
+  std::optional<std::string> beginEpisode() {
+    try {
+      t_.startEpisode(tally_, driver_, writer_, logs_.train);
+      return std::nullopt;
+    } catch (const SourceLost& e) {  // a source gives up waiting for its simulator only when a stop is asked for
+      if (!stopping()) throw;
+      return e.what();
+    }
+  }
+
+  /// Step `step`: act, send the action, learn while it is simulated, store what came back. Where the source lost
+  /// its simulator, what it said (nothing is stored).
+  std::optional<std::string> takeStep(long step) {
+    const TrainConfig& c = t_.config_;
+    const auto [bg, fg] = driver_.conditioning();
+    const Vector obs = driver_.obs(), ag = driver_.achievedGoal();  // s_t, as the step moves the driver on
+    const Vector action = step < c.random_steps ? t_.randomAction() : t_.policy_->act(obs, ag, bg, fg, false, t_.rngs_.act);
+    driver_.send(action);
+    // the update sees only finished episodes, none of which this step can change
+    if (step + 1 > c.random_steps && t_.buffer_->transitions() > 0) t_.learn(logs_.train, progress_);
+    if (auto lost = t_.receive(driver_, options_.observer, step, options_.stop)) return lost;
+    const StepResult& res = driver_.last();
+    if (writer_.add(action, bg, fg, res, driver_.achievedGoal()))
+      logs_.transitions.write(step, tally_.episode, writer_.length() - 1, obs, ag, bg, fg, action, res, driver_.achievedGoal());
+    tally_.add(res, *t_.env_);
+    progress_.goal_switches += driver_.switched() ? 1 : 0;
+    if (driver_.ended()) t_.finishEpisode(tally_, driver_, writer_, logs_.train, progress_);
+    in_episode_ = !driver_.ended();
+    return std::nullopt;
+  }
+
+  /// `done` steps taken: train.csv's row every 1000, the evaluation when due, the counters.
+  void count(long done) {
+    if (done % 1000 == 0) logs_.train.row(done, line_.rate(done));
+    if (done % t_.config_.eval_every == 0) evaluateAt(done);
+    progress_.step = done;
+    progress_.steps_per_second = line_.rate(done);
+  }
+
+  void evaluateAt(long step) {
+    progress_.success_rate = logs_.evals.record(step, t_.evaluateNow(step, false), t_.evaluateNow(step, true), t_.policy_->sac());
+    snapshot_due_ = true;
+  }
+
+  /// Between episodes: resume.bin after an evaluation, and every snapshot_seconds.
+  void snapshotIfDue() {
+    const double since = std::chrono::duration<double>(std::chrono::steady_clock::now() - last_snapshot_).count();
+    if (!snapshot_due_ && !(options_.snapshot_seconds >= 0 && since >= options_.snapshot_seconds)) return;
+    t_.saveResume(out_, progress_, tally_, logs_);
+    last_snapshot_ = std::chrono::steady_clock::now();
+    snapshot_due_ = false;
+  }
+
+  bool stopping() const { return options_.stop != nullptr && options_.stop->load() != 0; }
+
+  /// A stop asked for: resume.bin written where nothing is in progress (an episode end, or the episode in progress
+  /// `dropped` because no more states come: its simulator stopped too); returns run()'s false. `why`: what the
+  /// source said, if anything.
+  bool stopAt(long done, bool dropped, const std::string& why) {
+    t_.saveResume(out_, progress_, tally_, logs_);
+    const int signal = options_.stop->load();
+    meta_.finish("signal " + std::to_string(signal) + " at step " + std::to_string(done));
+    log_ << "[" << options_.log_prefix << "] stopped at step " << done << "/" << t_.config_.steps << " (signal " << signal
+         << "), " << (dropped ? "the episode in progress dropped" : "at an episode end") << (why.empty() ? "" : " (" + why + ")")
+         << ": " << out_ << "/resume.bin holds the run; gcp_train --resume " << out_ << " continues it exactly" << std::endl;
+    return false;
+  }
+
+  Trainer& t_;
+  const std::string& out_;
+  std::ostream& log_;
+  const RunOptions& options_;
+  TrainProgress& progress_;
+  EpisodeTally& tally_;
+  Logs& logs_;
+  const bool resumed_;
+  RunMeta meta_;
+  ProgressLine line_;
+  LocalStepSource local_;
+  EpisodeDriver driver_;
+  EpisodeWriter writer_;
+  bool snapshot_due_ = false, in_episode_ = false;
+  std::chrono::steady_clock::time_point last_snapshot_ = std::chrono::steady_clock::now();
+};
+
 bool Trainer::run(const std::string& out, std::ostream& log, const RunOptions& options) {
   const fs::path dir(out);
   const RunFolderLock lock(out);
@@ -61,80 +195,7 @@ bool Trainer::run(const std::string& out, std::ostream& log, const RunOptions& o
     if (options.observer != nullptr) options.observer->onStep(progress);  // a node reports the run's end, not zeros
     return true;
   }
-  RunMeta meta(dir, options.command, config_.threads, r != nullptr);
-  ProgressLine line(log, options.log_prefix, config_.progress_seconds, config_.steps, progress.step);
-  LocalStepSource local(*env_);  // env_ holds the rules (goal reached, failure) whichever simulator steps
-  EpisodeDriver driver(options.source != nullptr ? *options.source : local, *env_, policy_->planner(), policy_->spec());
-  bool snapshot_due = false, in_episode = false;
-  auto evaluateAt = [&](long step) {
-    progress.success_rate = logs.evals.record(step, evaluateNow(step, false), evaluateNow(step, true), policy_->sac());
-    snapshot_due = true;
-  };
-  if (r == nullptr) evaluateAt(0);
-  EpisodeWriter writer(config_.her.absorbing_once);
-  auto last_snapshot = std::chrono::steady_clock::now();
-  const auto stopping = [&] { return options.stop != nullptr && options.stop->load() != 0; };
-  // A stop asked for: resume.bin written where nothing is in progress (an episode end, or the episode in progress
-  // `dropped` because no more states come: its simulator stopped too), and run() returns false. `why`: what the
-  // source said, if anything.
-  auto stopAt = [&](long done, bool dropped, const std::string& why) {
-    saveResume(out, progress, tally, logs);
-    meta.finish("signal " + std::to_string(options.stop->load()) + " at step " + std::to_string(done));
-    log << "[" << options.log_prefix << "] stopped at step " << done << "/" << config_.steps << " (signal "
-        << options.stop->load() << "), " << (dropped ? "the episode in progress dropped" : "at an episode end")
-        << (why.empty() ? "" : " (" + why + ")") << ": " << out << "/resume.bin holds the run; gcp_train --resume " << out
-        << " continues it exactly" << std::endl;
-    return false;
-  };
-  for (long step = progress.step; step < config_.steps; ++step) {
-    if (!std::exchange(in_episode, true)) {
-      try {
-        startEpisode(tally, driver, writer, logs.train);
-      } catch (const SourceLost& e) {  // a source gives up waiting for its simulator only when a stop is asked for
-        if (!stopping()) throw;
-        return stopAt(progress.step, false, e.what());
-      }
-    }
-    const auto [bg, fg] = driver.conditioning();
-    const Vector obs = driver.obs(), ag = driver.achievedGoal();  // s_t, as the step moves the driver on
-    const Vector action = step < config_.random_steps ? randomAction() : policy_->act(obs, ag, bg, fg, false, rngs_.act);
-    driver.send(action);
-    // the update sees only finished episodes, none of which this step can change
-    if (step + 1 > config_.random_steps && buffer_->transitions() > 0) learn(logs.train, progress);
-    if (const auto lost = receive(driver, options.observer, step, options.stop)) {  // this step again, in a new episode
-      if (stopping()) return stopAt(progress.step, true, *lost);                    // as the run would go on: a new episode
-      in_episode = false;
-      --step;
-      continue;
-    }
-    const StepResult& res = driver.last();
-    if (writer.add(action, bg, fg, res, driver.achievedGoal()))
-      logs.transitions.write(step, tally.episode, writer.length() - 1, obs, ag, bg, fg, action, res, driver.achievedGoal());
-    tally.add(res, *env_);
-    progress.goal_switches += driver.switched() ? 1 : 0;
-    if (driver.ended()) finishEpisode(tally, driver, writer, logs.train, progress);
-    in_episode = !driver.ended();
-    const long done = step + 1;
-    if (done % 1000 == 0) logs.train.row(done, line.rate(done));
-    if (done % config_.eval_every == 0) evaluateAt(done);
-    progress.step = done;
-    progress.steps_per_second = line.rate(done);
-    const bool timely =
-        options.snapshot_seconds >= 0 &&
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - last_snapshot).count() >= options.snapshot_seconds;
-    if (!in_episode && stopping() && done < config_.steps) return stopAt(done, false, "");  // nothing in progress to keep
-    if ((snapshot_due || timely) && !in_episode) {
-      saveResume(out, progress, tally, logs);
-      last_snapshot = std::chrono::steady_clock::now();
-      snapshot_due = false;
-    }
-    if (options.observer != nullptr) options.observer->onStep(progress);
-    line.tick(done, progress.success_rate);
-  }
-  if (config_.steps % config_.eval_every != 0) evaluateAt(config_.steps);
-  saveResume(out, progress, tally, logs);  // a resume of a finished run has nothing left to do
-  meta.finish();
-  return true;
+  return Session(*this, out, log, options, progress, tally, logs, r != nullptr).train();
 }
 
 std::optional<StateReader> Trainer::openFolder(const std::string& out, std::ostream& log, const RunOptions& options,

@@ -130,6 +130,7 @@ class Trainer {
   /// Log the first planner refusal of each kind (episode start, acting, HER's bg') with its query.
   void noteRefusal(const std::string& kind, const std::string& message);
   struct Logs;
+  class Session;  ///< run()'s loop over the steps left
   /// A fresh folder (prepareFolder, config.yaml), or the resume state of the run in it (options.resume).
   std::optional<StateReader> openFolder(const std::string& out, std::ostream& log, const RunOptions& options, TrainProgress& progress,
                                         EpisodeTally& tally);
