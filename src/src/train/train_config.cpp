@@ -198,9 +198,9 @@ std::vector<TrainParam> targetParams() {
   };
   sampling.write = [](const C& c) { return YAML::Node(c.her.sampling()); };
   t.push_back(sampling);
-  t.push_back(field<bool>("her.clip_final", "clip the TD target to 1 where bg = fg (goal-terminal environments; ours)",
+  t.push_back(field<bool>("her.clip_final", "clip the TD target to 1 where bg = fg (two-goal agents in goal-terminal environments; ours)",
                           [](C& c) -> bool& { return c.her.clip_final; }));
-  t.push_back(field<bool>("her.clip_all", "clip every TD target to the most its goals pay: 2, 1 where bg = fg (goal-terminal; ours)",
+  t.push_back(field<bool>("her.clip_all", "clip every TD target to the most its goals pay: 2, 1 where bg = fg (two-goal agents, goal-terminal; ours)",
                           [](C& c) -> bool& { return c.her.clip_all; }));
   t.push_back(field<bool>("goal_deltas", "absolute-goal environments also feed bg - ag and fg - ag (ours; false: the paper's input)",
                           [](C& c) -> bool& { return c.goal_deltas; }));
