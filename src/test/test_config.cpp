@@ -86,6 +86,19 @@ TEST(TrainConfig, EnvConfigOverridesChangeTheEnvironmentsYamlAndRefuseMisspeltKe
             "unknown key env_config.planer: the environment's YAML has no such key");
 }
 
+namespace {
+/// A config.yaml from before the replay and target keys (her.sampling, goal_deltas, absorbing_*): C's without them.
+TrainConfig legacyOf(const TrainConfig& c) {
+  YAML::Node old = c.toYaml();
+  old["her"].remove("sampling");
+  old.remove("goal_deltas");
+  old.remove("absorbing_terminal");
+  old.remove("absorbing_once");
+  old.remove("absorbing_weight");
+  return TrainConfig::fromYaml(old);
+}
+}  // namespace
+
 TEST(TrainConfig, ReplaySamplingAndGoalOffsetsRoundTripAndOldRunFoldersKeepWhatTheyUsed) {
   const TrainConfig c = TrainConfig::resolve("dubins_hallway", "gcp2", YAML::Load("{her: {sampling: episodes}, goal_deltas: false, absorbing_terminal: true}"));
   EXPECT_TRUE(c.her.episode_first);
@@ -95,18 +108,17 @@ TEST(TrainConfig, ReplaySamplingAndGoalOffsetsRoundTripAndOldRunFoldersKeepWhatT
   EXPECT_TRUE(back.her.episode_first);
   EXPECT_FALSE(back.goal_deltas);
   EXPECT_TRUE(back.her.absorbing_terminal);
-  YAML::Node old = c.toYaml();  // a config.yaml from before the keys
-  old["her"].remove("sampling");
-  old.remove("goal_deltas");
-  old.remove("absorbing_terminal");
-  old.remove("absorbing_once");
-  old.remove("absorbing_weight");
-  const TrainConfig legacy = TrainConfig::fromYaml(old);
+  const TrainConfig legacy = legacyOf(c);
   EXPECT_FALSE(legacy.her.episode_first);
   EXPECT_TRUE(legacy.goal_deltas);
   EXPECT_FALSE(legacy.her.absorbing_terminal);
+  EXPECT_FALSE(legacy.her.absorbing_once);
+  EXPECT_EQ(legacy.her.absorbing_weight, 1);
   EXPECT_NE(messageOf([] { TrainConfig::resolve("dubins_hallway", "gcp2", YAML::Load("{her: {sampling: steps}}")); }).find("her.sampling must be"),
             std::string::npos);
+}
+
+TEST(TrainConfig, DubinsStoresAStuckStepOnceEndingItsTargetAndWeightsItOnlyThen) {
   // Dubins stores a stuck step once and ends its target (issue 10); with the repeats left out the target must end
   // there, so turning absorbing_terminal off alone is refused, both off is the paper's targets
   const TrainConfig dubins = TrainConfig::resolve("dubins_hallway", "gcp2", YAML::Node());
@@ -118,29 +130,9 @@ TEST(TrainConfig, ReplaySamplingAndGoalOffsetsRoundTripAndOldRunFoldersKeepWhatT
             std::string::npos);
   EXPECT_FALSE(TrainConfig::resolve("dubins_hallway", "gcp2", YAML::Load("{absorbing_terminal: false, absorbing_once: false}")).her.absorbing_once);
   EXPECT_FALSE(TrainConfig::resolve("snake_maze5", "gcp2", YAML::Node()).her.absorbing_once);
-  EXPECT_FALSE(legacy.her.absorbing_once);
   // a crash's weight in sampling: 1 (uniform) by default and in config.yaml files from before the key; it needs
   // the crash stored once, and 0 is refused
   EXPECT_EQ(dubins.her.absorbing_weight, 1);
-  EXPECT_EQ(legacy.her.absorbing_weight, 1);
-  // redrawing training starts whose first goal is behind the agent: Dubins' default (its YAML), off elsewhere and in
-  // config.yaml files from before the key; src/config/ablations/uniform_starts.yaml turns it off
-  EXPECT_TRUE(dubins.redraw_behind_starts);
-  EXPECT_FALSE(TrainConfig::resolve("snake_maze5", "gcp2", YAML::Node()).redraw_behind_starts);
-  EXPECT_FALSE(TrainConfig::resolve("dubins_hallway", "gcp2",
-                                    YAML::LoadFile(std::string(GCP_TEST_SOURCE_DIR) + "/../config/ablations/uniform_starts.yaml"))
-                   .redraw_behind_starts);
-  EXPECT_TRUE(TrainConfig::fromYaml(dubins.toYaml()).redraw_behind_starts);
-  YAML::Node before = dubins.toYaml();
-  before.remove("redraw_behind_starts");
-  EXPECT_FALSE(TrainConfig::fromYaml(before).redraw_behind_starts);
-  // a key that every config.yaml has had is not filled in: a hand-edited run folder is refused, naming the key
-  YAML::Node edited = dubins.toYaml();
-  edited["sac"].remove("gamma");
-  EXPECT_NE(messageOf([&] { TrainConfig::fromYaml(edited); }).find("config.yaml has no sac.gamma"), std::string::npos);
-  edited = dubins.toYaml();
-  edited.remove("seed");
-  EXPECT_NE(messageOf([&] { TrainConfig::fromYaml(edited); }).find("config.yaml has no seed"), std::string::npos);
   EXPECT_EQ(TrainConfig::resolve("dubins_hallway", "gcp2", YAML::Load("{absorbing_weight: 4}")).her.absorbing_weight, 4);
   EXPECT_NE(messageOf([] {
               TrainConfig::resolve("dubins_hallway", "gcp2",
@@ -151,6 +143,32 @@ TEST(TrainConfig, ReplaySamplingAndGoalOffsetsRoundTripAndOldRunFoldersKeepWhatT
               TrainConfig::resolve("dubins_hallway", "gcp2", YAML::Load("{absorbing_weight: 0}"));
             }).find("absorbing_weight must be from 1"),
             std::string::npos);
+}
+
+TEST(TrainConfig, RedrawingStartsBehindTheFirstGoalIsDubinsDefaultOnly) {
+  // Dubins' default (its YAML), off elsewhere and in config.yaml files from before the key;
+  // src/config/ablations/uniform_starts.yaml turns it off
+  const TrainConfig dubins = TrainConfig::resolve("dubins_hallway", "gcp2", YAML::Node());
+  EXPECT_TRUE(dubins.redraw_behind_starts);
+  EXPECT_FALSE(TrainConfig::resolve("snake_maze5", "gcp2", YAML::Node()).redraw_behind_starts);
+  EXPECT_FALSE(TrainConfig::resolve("dubins_hallway", "gcp2",
+                                    YAML::LoadFile(std::string(GCP_TEST_SOURCE_DIR) + "/../config/ablations/uniform_starts.yaml"))
+                   .redraw_behind_starts);
+  EXPECT_TRUE(TrainConfig::fromYaml(dubins.toYaml()).redraw_behind_starts);
+  YAML::Node before = dubins.toYaml();
+  before.remove("redraw_behind_starts");
+  EXPECT_FALSE(TrainConfig::fromYaml(before).redraw_behind_starts);
+}
+
+TEST(TrainConfig, AConfigYamlWithoutAKeyEveryOneHasHadIsRefusedNamingIt) {
+  // such a key is not filled in as a newer one is: a hand-edited run folder
+  const YAML::Node full = TrainConfig::resolve("dubins_hallway", "gcp2", YAML::Node()).toYaml();
+  YAML::Node edited = YAML::Clone(full);
+  edited["sac"].remove("gamma");
+  EXPECT_NE(messageOf([&] { TrainConfig::fromYaml(edited); }).find("config.yaml has no sac.gamma"), std::string::npos);
+  edited = YAML::Clone(full);
+  edited.remove("seed");
+  EXPECT_NE(messageOf([&] { TrainConfig::fromYaml(edited); }).find("config.yaml has no seed"), std::string::npos);
 }
 
 TEST(Registry, TablesBuildEveryShippedEnvironmentAndTheLaunchDocsNameEveryPlanner) {

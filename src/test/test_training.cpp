@@ -38,6 +38,17 @@ fs::path tmpdir(const std::string& name) {
   fs::remove_all(d);
   return d;
 }
+
+/// The runs in folders A and B are the same: their evaluations and training rows but for the wall clock, their
+/// checkpoints and value.csv byte for byte.
+void expectSameRun(const fs::path& a, const fs::path& b) {
+  EXPECT_EQ(gcp::core::comparable(a / "eval.csv"), gcp::core::comparable(b / "eval.csv")) << b;
+  EXPECT_EQ(gcp::core::withoutWallClock(gcp::core::readFile(a / "train.csv")),
+            gcp::core::withoutWallClock(gcp::core::readFile(b / "train.csv")))
+      << b;
+  for (const char* f : {"checkpoint.bin", "best.bin", "value.csv"})
+    EXPECT_EQ(gcp::core::readFile(a / f), gcp::core::readFile(b / f)) << b << " " << f;
+}
 }  // namespace
 
 TEST(Training, SameSeedGivesByteIdenticalEvalCsv) {
@@ -98,11 +109,7 @@ TEST(Training, TimedSnapshotsAndAStopAtAnEpisodeEndLeaveTheRunUnchanged) {
   RunOptions resume;
   resume.resume = true;
   EXPECT_TRUE(Trainer(TrainConfig::fromYaml(YAML::LoadFile((b / "config.yaml").string()))).run(b.string(), log_b, resume));
-  EXPECT_EQ(gcp::core::comparable(a / "eval.csv"), gcp::core::comparable(b / "eval.csv"));
-  EXPECT_EQ(gcp::core::withoutWallClock(gcp::core::readFile(a / "train.csv")),
-            gcp::core::withoutWallClock(gcp::core::readFile(b / "train.csv")));
-  for (const char* f : {"checkpoint.bin", "best.bin", "value.csv"})
-    EXPECT_EQ(gcp::core::readFile(a / f), gcp::core::readFile(b / f)) << f;
+  expectSameRun(a, b);
   for (const auto& d : {a, b}) fs::remove_all(d);
 }
 
@@ -392,14 +399,8 @@ TEST(Training, AStopWhoseSimulatorStopsTooEndsWhereTheRunCanResume) {
   DeferredSource whole(cfg);
   EXPECT_TRUE(run(plain, whole, nullptr, false));
 
-  for (const auto& [x, y] : {std::pair{a, b}, std::pair{plain, c}}) {
-    EXPECT_EQ(gcp::core::comparable(x / "eval.csv"), gcp::core::comparable(y / "eval.csv")) << y;
-    EXPECT_EQ(gcp::core::withoutWallClock(gcp::core::readFile(x / "train.csv")),
-              gcp::core::withoutWallClock(gcp::core::readFile(y / "train.csv")))
-        << y;
-    for (const char* f : {"checkpoint.bin", "best.bin", "value.csv"})
-      EXPECT_EQ(gcp::core::readFile(x / f), gcp::core::readFile(y / f)) << y << f;
-  }
+  expectSameRun(a, b);
+  expectSameRun(plain, c);
   EXPECT_NE(gcp::core::readFile(a / "checkpoint.bin"), gcp::core::readFile(plain / "checkpoint.bin"));  // the drop matters
   for (const auto& d : {a, b, c, plain}) fs::remove_all(d);
 }
