@@ -1,0 +1,10 @@
+git: 429207f-dirty
+build:
+  type: Release
+  flags: " -O3 -DNDEBUG -march=native -Wall -Wextra -Werror -Wno-deprecated-copy -Wno-class-memaccess -Wno-maybe-uninitialized"
+cpu: AMD EPYC
+threads: 1
+sessions:
+  - command: /work/main/runs/reproduction/.bin/gcp_train --env gc_cartpole --agent sac_her --seed 4 --steps 200000 --threads 1 --out runs/reproduction/gc_cartpole/sac_her_s4 --force
+    start: 2026-12-22T16:43:29Z
+    end: 2026-12-22T16:58:05Z
