@@ -564,3 +564,30 @@ TEST(EpisodeDriver, ARefusedReplanEndsTheEpisodeAsATruncatedFailure) {
   EXPECT_NE(d.refusal().find("is in the refused band"), std::string::npos) << d.refusal();
   EXPECT_FALSE(d.switched());
 }
+
+TEST(Training, TargetClipsThatCannotBindAreNamedInTheLog) {
+  // EpisodeBuffer clips two-goal agents' targets in goal-terminal environments only; elsewhere the run says so
+  const auto logOf = [](const char* env, const char* agent, const char* key) {
+    YAML::Node over;
+    over["steps"] = 100;
+    over["random_steps"] = 100;
+    over["eval_every"] = 100;
+    over["sac"]["hidden"] = std::vector<int>{8};
+    over["her"][key] = true;
+    const fs::path d = tmpdir(std::string("clips_") + env + agent);
+    std::ostringstream log;
+    Trainer(TrainConfig::resolve(env, agent, over)).run(d.string(), log);
+    fs::remove_all(d);
+    return log.str();
+  };
+  const std::string single = logOf("dubins_hallway", "sac_her", "clip_final");
+  EXPECT_NE(single.find("warning: her.clip_final bind two-goal agents (gcpN, gcp_final) only; sac_her trains with its "
+                        "targets unclipped"),
+            std::string::npos)
+      << single;
+  const std::string cartpole = logOf("gc_cartpole", "gcp2", "clip_all");
+  EXPECT_NE(cartpole.find("warning: her.clip_all bind goal-terminal environments only; on gc_cartpole"), std::string::npos)
+      << cartpole;
+  const std::string bound = logOf("dubins_hallway", "gcp2", "clip_all");
+  EXPECT_EQ(bound.find("warning"), std::string::npos) << bound;
+}

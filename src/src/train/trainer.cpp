@@ -21,6 +21,20 @@ std::string configText(const TrainConfig& c) {
   o << c.toYaml();
   return o.str();
 }
+
+/// Where her.clip_final or her.clip_all is set but cannot bind (EpisodeBuffer clips two-goal agents' targets in
+/// goal-terminal environments only), why: a config shared by a sweep's agents sets them for all, so this warns, not
+/// refuses. Empty where they bind or are not set.
+std::string unboundClips(const TrainConfig& c, const AgentSpec& spec, const Env& env) {
+  if (!c.her.clip_final && !c.her.clip_all) return "";
+  const std::string keys = c.her.clip_final && c.her.clip_all ? "her.clip_final and her.clip_all"
+                           : c.her.clip_all                   ? "her.clip_all"
+                                                              : "her.clip_final";
+  if (!spec.twoGoals())
+    return keys + " bind two-goal agents (gcpN, gcp_final) only; " + c.agent + " trains with its targets unclipped";
+  if (!env.goalsTerminal()) return keys + " bind goal-terminal environments only; on " + c.env + " the targets stay unclipped";
+  return "";
+}
 }  // namespace
 
 Trainer::Trainer(TrainConfig config, std::unique_ptr<Planner> planner)
@@ -202,6 +216,8 @@ std::optional<StateReader> Trainer::openFolder(const std::string& out, std::ostr
                                                TrainProgress& progress, EpisodeTally& tally) {
   log_ = &log;  // the run's log and prefix, for the steps below and the rest of the run
   log_prefix_ = options.log_prefix;
+  if (const std::string why = unboundClips(config_, policy_->spec(), *env_); !why.empty())
+    log << "[" << options.log_prefix << "] warning: " << why << std::endl;
   overlap_ = options.overlap == RunOptions::Overlap::On || (options.overlap == RunOptions::Overlap::Auto && policy_->planner().remote());
   if (options.resume) return restore(out, log, options.log_prefix, progress, tally);
   prepareFolder(out, options.overwrite);
