@@ -1,0 +1,10 @@
+git: c834e30
+build:
+  type: Release
+  flags: " -O3 -DNDEBUG -march=native -Wall -Wextra -Werror -Wno-deprecated-copy -Wno-class-memaccess -Wno-maybe-uninitialized"
+cpu: AMD EPYC
+threads: 1
+sessions:
+  - command: /work/main/runs/reproduction/.bin/gcp_train --env gc_cartpole --agent gcp3 --seed 3 --steps 200000 --threads 1 --out runs/reproduction/gc_cartpole/gcp3_s3 --force
+    start: 2026-12-24T20:06:10Z
+    end: 2026-12-24T20:32:02Z
