@@ -581,12 +581,12 @@ TEST(Training, TargetClipsThatCannotBindAreNamedInTheLog) {
     return log.str();
   };
   const std::string single = logOf("dubins_hallway", "sac_her", "clip_final");
-  EXPECT_NE(single.find("warning: her.clip_final bind two-goal agents (gcpN, gcp_final) only; sac_her trains with its "
+  EXPECT_NE(single.find("warning: her.clip_final binds two-goal agents (gcpN, gcp_final) only; sac_her trains with its "
                         "targets unclipped"),
             std::string::npos)
       << single;
   const std::string cartpole = logOf("gc_cartpole", "gcp2", "clip_all");
-  EXPECT_NE(cartpole.find("warning: her.clip_all bind goal-terminal environments only; on gc_cartpole"), std::string::npos)
+  EXPECT_NE(cartpole.find("warning: her.clip_all binds goal-terminal environments only; on gc_cartpole"), std::string::npos)
       << cartpole;
   const std::string bound = logOf("dubins_hallway", "gcp2", "clip_all");
   EXPECT_EQ(bound.find("warning"), std::string::npos) << bound;

@@ -27,12 +27,12 @@ std::string configText(const TrainConfig& c) {
 /// refuses. Empty where they bind or are not set.
 std::string unboundClips(const TrainConfig& c, const AgentSpec& spec, const Env& env) {
   if (!c.her.clip_final && !c.her.clip_all) return "";
-  const std::string keys = c.her.clip_final && c.her.clip_all ? "her.clip_final and her.clip_all"
-                           : c.her.clip_all                   ? "her.clip_all"
-                                                              : "her.clip_final";
+  const std::string keys = c.her.clip_final && c.her.clip_all ? "her.clip_final and her.clip_all bind"
+                           : c.her.clip_all                   ? "her.clip_all binds"
+                                                              : "her.clip_final binds";
   if (!spec.twoGoals())
-    return keys + " bind two-goal agents (gcpN, gcp_final) only; " + c.agent + " trains with its targets unclipped";
-  if (!env.goalsTerminal()) return keys + " bind goal-terminal environments only; on " + c.env + " the targets stay unclipped";
+    return keys + " two-goal agents (gcpN, gcp_final) only; " + c.agent + " trains with its targets unclipped";
+  if (!env.goalsTerminal()) return keys + " goal-terminal environments only; on " + c.env + " the targets stay unclipped";
   return "";
 }
 }  // namespace
