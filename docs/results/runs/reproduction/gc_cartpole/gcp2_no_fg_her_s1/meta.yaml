@@ -1,0 +1,10 @@
+git: c834e30
+build:
+  type: Release
+  flags: " -O3 -DNDEBUG -march=native -Wall -Wextra -Werror -Wno-deprecated-copy -Wno-class-memaccess -Wno-maybe-uninitialized"
+cpu: AMD EPYC
+threads: 1
+sessions:
+  - command: /work/main/runs/reproduction/.bin/gcp_train --env gc_cartpole --agent gcp2_no_fg_her --seed 1 --steps 200000 --threads 1 --out runs/reproduction/gc_cartpole/gcp2_no_fg_her_s1 --force
+    start: 2026-12-24T22:31:26Z
+    end: 2026-12-24T22:48:01Z
