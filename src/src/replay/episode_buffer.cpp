@@ -8,6 +8,8 @@
 #include <stdexcept>
 
 namespace gcp::core {
+
+bool targetClipsApply(const AgentSpec& spec, const Env& env) { return spec.twoGoals() && env.goalsTerminal(); }
 namespace {
 Matrix stack(const std::vector<Vector>& cols, Eigen::Index rows) {
   Matrix m(rows, static_cast<Eigen::Index>(cols.size()));
@@ -368,7 +370,7 @@ SacBatch EpisodeBuffer::complete(const BatchDraws& d, const InputBuilder& inputs
   b.reward.resize(n);
   b.terminal.resize(n);
   if (her_.n_step > 1) b.discount.resize(n);
-  const bool clip = (her_.clip_final || her_.clip_all) && spec_.twoGoals() && env_.goalsTerminal();
+  const bool clip = (her_.clip_final || her_.clip_all) && targetClipsApply(spec_, env_);
   if (clip) b.target_max = Vector::Constant(n, std::numeric_limits<float>::infinity());
   std::vector<Eigen::Index> need_plan, dropped;
   for (int i = 0; i < n; ++i) {

@@ -22,18 +22,16 @@ std::string configText(const TrainConfig& c) {
   return o.str();
 }
 
-/// Where her.clip_final or her.clip_all is set but cannot bind (EpisodeBuffer clips two-goal agents' targets in
-/// goal-terminal environments only), why: a config shared by a sweep's agents sets them for all, so this warns, not
-/// refuses. Empty where they bind or are not set.
+/// Where her.clip_final or her.clip_all is set but cannot bind (targetClipsApply), why: a config shared by a sweep's
+/// agents sets them for all, so this warns, not refuses. Empty where they bind or are not set.
 std::string unboundClips(const TrainConfig& c, const AgentSpec& spec, const Env& env) {
-  if (!c.her.clip_final && !c.her.clip_all) return "";
+  if ((!c.her.clip_final && !c.her.clip_all) || targetClipsApply(spec, env)) return "";
   const std::string keys = c.her.clip_final && c.her.clip_all ? "her.clip_final and her.clip_all bind"
                            : c.her.clip_all                   ? "her.clip_all binds"
                                                               : "her.clip_final binds";
   if (!spec.twoGoals())
     return keys + " two-goal agents (gcpN, gcp_final) only; " + c.agent + " trains with its targets unclipped";
-  if (!env.goalsTerminal()) return keys + " goal-terminal environments only; on " + c.env + " the targets stay unclipped";
-  return "";
+  return keys + " goal-terminal environments only; on " + c.env + " the targets stay unclipped";
 }
 }  // namespace
 

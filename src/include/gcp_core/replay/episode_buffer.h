@@ -127,6 +127,10 @@ struct BatchDraws {
   Matrix bg, fg;  ///< goal_dim x B
 };
 
+/// Whether her.clip_final / her.clip_all can bind: two-goal agents' targets in goal-terminal environments only (a
+/// goal reached ends the episode, so what the goals can pay bounds the return). Trainer warns where they cannot.
+bool targetClipsApply(const AgentSpec& spec, const Env& env);
+
 /// Replay of whole episodes with relabelling at sample time: two-goal HER on the xGC-MDP for GCP agents,
 /// single-goal HER on the standard GC-MDP otherwise. Rewards and terminals are always recomputed.
 class EpisodeBuffer {
